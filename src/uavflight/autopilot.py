@@ -38,6 +38,21 @@ from . import units as u
 PITCH_OFF, PITCH_ALTITUDE, PITCH_AIRSPEED = 0, 1, 2
 THROTTLE_OFF, THROTTLE_AIRSPEED = 0, 1
 
+# The stall entry (ap/stall-entry-on 1, with altitude hold): the throttle closes from
+# ap/stall-entry-throttle over STALL_THROTTLE_RAMP_S, and the altitude target descends from
+# ap/stall-entry-altitude-ft along the path that, at the drag and thrust of the moment, slows the
+# aircraft at STALL_ENTRY_RATE_MPS2: sin(gamma) = ((T - D)/m + rate)/g, clipped to
+# [-STALL_MAX_SIN_GAMMA, 0] (idle drag alone slows faster than the rule allows).
+#: Speed reduction the stall entry aims at: 14 CFR 23.201(b) allows at most 1 kt/s, and 0.9 kt/s
+#: leaves a margin. Near the stall the aircraft falls below the commanded path, so the rate flown
+#: there is lower: the attitude loop is proportional, and holding the growing alpha of the entry
+#: against the aircraft's own pitch stiffness takes a growing attitude error, which the flight-path
+#: loop's integral makes up only with a lag (0.45-0.68 kt/s from 1.1 V_S on the bundled aircraft,
+#: at most 0.99 kt/s over any 1 s); both rates are measured and reported [m/s^2].
+STALL_ENTRY_RATE_MPS2 = 0.9 * u.KNOT
+STALL_MAX_SIN_GAMMA = 0.2  # steepest descent the entry commands (11.5 deg) [-]
+STALL_THROTTLE_RAMP_S = 10.0  # the entry closes the throttle from its starting setting over this long [s]
+
 
 @dataclass(frozen=True)
 class AutopilotPlant:

@@ -65,14 +65,8 @@ MAX_SPEED_THROTTLE_TOLERANCE = 2e-3
 #: flight by the maximum-speed search: at full throttle and V_max it turns at the rated rpm by
 #: design, so 1.2 leaves room for the rpm rising with speed at part throttle below V_max [-].
 OVERSPEED_FACTOR = 1.2
-#: Speed reduction the stall entry aims at: 14 CFR 23.201(b) allows at most 1 kt/s, and 0.9 kt/s
-#: leaves a margin. Near the stall the aircraft sinks below the commanded path as the lift stops
-#: following alpha, so the rate flown there is lower (0.45-0.68 kt/s from 1.1 V_S on the bundled
-#: aircraft, at most 0.99 kt/s over any 1 s); both are measured and reported [m/s^2].
-STALL_ENTRY_RATE_MPS2 = 0.9 * u.KNOT
-STALL_MAX_SIN_GAMMA = 0.2  # steepest descent the entry commands (11.5 deg) [-]
-STALL_THROTTLE_RAMP_S = 10.0  # the entry closes the throttle from its trim setting over this long [s]
 STALL_RECORD_AFTER_S = 3.0  # the run ends this long after alpha first passes the stall angle [s]
+STALL_PAST_RAD = 3.0 * u.DEGREE  # ... or once alpha is this far past it [rad]
 #: The entry ends (stall not reached) this far below its start: less than the 300 m of terrain
 #: margin a session is given near the ground, so that the ground check does not fire first [m].
 STALL_HEIGHT_ALLOWANCE_M = 250.0
@@ -351,6 +345,8 @@ def _trimmed(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: float =
     sess = session if session is not None else _open(ac, dt_s)
     if sess.last_trim_failed:
         sess.reset()
+    if sess.has("ap/stall-entry-on"):
+        sess["ap/stall-entry-on"] = 0  # a stall entry left on would ramp the throttle and move the target
     run_dt = sess.dt_s
     # Trim and spin-up at a fine step whatever the segment's step: JSBSim's propeller steady
     # state integrates the rotor speed with the current dt, and with a light propeller on an
@@ -1016,97 +1012,97 @@ def _peak_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray, window_s: float = 1
     return float(np.max((eas_mps[ok] - eas_mps[j[ok]]) / (time_s[j[ok]] - time_s[ok])))
 
 
+def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
+    """A stall run's figures from its history [SI] (empty for fewer than three samples).
+
+    C_Lmax is the largest aerodynamic lift coefficient reached, ``stall_speed_mps`` the 1-g speed
+    at that C_L and the weight at the time (eq. 3.5, the book's definition). ``minimum_eas_mps``
+    is the certification one (14 CFR 23.49 with the 23.201 procedure): the minimum speed up to the
+    stall (the C_L peak: the mush after it is not the stall), as EAS so that the sinking does not
+    bias it through density; ``deceleration_mps2`` is the entry rate flown from 1.1 times that
+    speed down to it, as FAA AC 25-7 measures it, and ``peak_deceleration_mps2`` the largest over
+    any 1 s of the entry.
+    """
+    if len(h) <= 2:
+        return {}
+    cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
+    j = int(np.argmax(cl))
+    eas = equivalent_airspeed(h["tas_mps"], h["density_kgm3"])
+    k = int(np.argmin(eas[: j + 1]))
+    return {
+        "cl_max": float(cl[j]),
+        "alpha_at_cl_max_rad": float(h["alpha_rad"][j]),
+        "stall_speed_mps": float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
+                                                  cl[j])),
+        "tas_at_cl_max_mps": float(h["tas_mps"][j]),
+        "weight_n": float(h["weight_n"][j]),
+        "density_kgm3": float(h["density_kgm3"][j]),
+        "load_factor_at_cl_max": float(h["lift_n"][j] / h["weight_n"][j]),
+        "minimum_tas_mps": float(h["tas_mps"][k]),
+        "minimum_eas_mps": float(eas[k]),
+        "density_at_minimum_kgm3": float(h["density_kgm3"][k]),
+        "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+        "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+    }
+
+
 def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s: float = 0.05,
           max_time_s: float = 180.0, progress: Progress | None = None) -> FlightResult:
     """Slow deceleration at idle, wings level, at a controlled rate, until the wing stalls.
 
-    From a trim at 1.3 V_S at ``altitude_m`` the throttle closes and the altitude-hold loop flies
-    a path whose angle is set, sample by sample, from the drag and thrust of the moment so that
-    the speed would fall at :data:`STALL_ENTRY_RATE_MPS2` (gamma = asin(((T - D)/m + rate) / g):
-    descending gently, since idle drag alone slows faster). The aircraft loses some tens of
-    metres before the stall; the run ends :data:`STALL_RECORD_AFTER_S` after alpha first passes
-    the stall angle, or once alpha is 3 deg past it.
+    From a trim at 1.3 V_S at ``altitude_m`` the autopilot's stall entry (``ap/stall-entry-on``,
+    :data:`~uavflight.autopilot.STALL_ENTRY_RATE_MPS2`) closes the throttle over
+    :data:`~uavflight.autopilot.STALL_THROTTLE_RAMP_S` and, under altitude hold, flies the path
+    whose angle, at the drag and thrust of the moment, slows the aircraft at the entry rate
+    (sin gamma = ((T - D)/m + rate) / g: descending gently, since idle drag alone slows faster).
+    The aircraft loses some tens of metres before the stall; the run ends
+    :data:`STALL_RECORD_AFTER_S` after alpha first passes the stall angle, or once alpha is
+    :data:`STALL_PAST_RAD` past it. The entry runs inside JSBSim, so a flight-test ``stall``
+    segment and its exported script fly the same one.
 
-    C_Lmax is the largest aerodynamic lift coefficient reached; the stall speed is the 1-g speed
-    at that C_L and the weight at the time (eq. 3.5). Trim's failure speed is not the stall speed
-    (trap 14), so the stall is flown.
-
-    The run also records the certification definition (14 CFR 23.49 with the 23.201 procedure):
-    the *minimum* speed reached while slowing at idle at no more than 1 kt/s until the stall (here
-    the C_L peak), which is what a handbook prints; ``deceleration_mps2`` is the entry rate flown,
-    from 1.1 times that speed down to it, as FAA AC 25-7 measures it, and
-    ``peak_deceleration_mps2`` the largest rate over any 1 s of the entry.
+    Figures: :func:`stall_figures` (C_Lmax and the 1-g stall speed, the book's; the minimum
+    speed and the entry rate, the certification definition a handbook prints). Trim's failure
+    speed is not the stall speed (trap 14), so the stall is flown.
     """
     v0 = 1.3 * ac.stall_speed_mps(altitude_m)
     sess, t = _trimmed(ac, altitude_m, v0, 0.0, dt_s)
     if not t.success:
         return _failed_trim("stall", t)
     _engage(sess, t, PITCH_ALTITUDE, THROTTLE_OFF, altitude_m=altitude_m)
+    sess["ap/stall-entry-throttle"] = t.throttle
+    sess["ap/stall-entry-altitude-ft"] = altitude_m / u.FOOT
+    sess["fcs/throttle-cmd-norm"] = 0.0  # the entry's ramp (ap/throttle-cmd-norm) now sets the throttle
+    sess["ap/stall-entry-on"] = 1
     flight = _Flight(sess, ac, "stall", sample_s, progress, allow_stall=True)
-    i = {n: flight.index(n) for n in ("alpha_rad", "altitude_m", "time_s", "tas_mps", "drag_n", "thrust_n",
-                                      "mass_kg")}
-    alpha_past = ac.aero.alpha_stall_rad + math.radians(3.0)
-    t0 = sess.sim_time_s
-    path = {"altitude_m": altitude_m, "time_s": t0, "stalled_at_s": math.inf}
-
-    def control(row: np.ndarray) -> None:
-        """The throttle closes over :data:`STALL_THROTTLE_RAMP_S` (cut at once, the aircraft would
-        slow faster than the rule allows until the loop has it on the descending path); the
-        altitude command integrates the path that gives the entry rate at this drag and thrust."""
-        sess["fcs/throttle-cmd-norm"] = t.throttle * max(0.0, 1.0 - (row[i["time_s"]] - t0) / STALL_THROTTLE_RAMP_S)
-        step = row[i["time_s"]] - path["time_s"]
-        path["time_s"] = row[i["time_s"]]
-        sin_gamma = ((row[i["thrust_n"]] - row[i["drag_n"]]) / row[i["mass_kg"]] + STALL_ENTRY_RATE_MPS2) / u.G0
-        path["altitude_m"] += row[i["tas_mps"]] * float(np.clip(sin_gamma, -STALL_MAX_SIN_GAMMA, 0.0)) * step
-        sess["ap/altitude-cmd-ft"] = path["altitude_m"] / u.FOOT
+    i_alpha, i_alt, i_t = (flight.index(n) for n in ("alpha_rad", "altitude_m", "time_s"))
+    alpha_past = ac.aero.alpha_stall_rad + STALL_PAST_RAD
+    stalled_at = [math.inf]
 
     def stop(row: np.ndarray) -> str | None:
-        control(row)
-        if row[i["alpha_rad"]] > ac.aero.alpha_stall_rad:
-            path["stalled_at_s"] = min(path["stalled_at_s"], row[i["time_s"]])
-        if row[i["alpha_rad"]] > alpha_past or row[i["time_s"]] - path["stalled_at_s"] > STALL_RECORD_AFTER_S:
+        if row[i_alpha] > ac.aero.alpha_stall_rad:
+            stalled_at[0] = min(stalled_at[0], row[i_t])
+        if row[i_alpha] > alpha_past or row[i_t] - stalled_at[0] > STALL_RECORD_AFTER_S:
             return "ok"
-        if row[i["altitude_m"]] < altitude_m - STALL_HEIGHT_ALLOWANCE_M:
+        if row[i_alt] < altitude_m - STALL_HEIGHT_ALLOWANCE_M:
             return "ok"
         return None
 
     status, message = flight.fly(max_time_s, stop)
+    sess["ap/stall-entry-on"] = 0
     h = flight.history()
-    figures: dict[str, float] = {}
-    if len(h) > 2:
-        cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
-        j = int(np.argmax(cl))
-        figures = {
-            "cl_max": float(cl[j]),
-            "alpha_at_cl_max_rad": float(h["alpha_rad"][j]),
-            "stall_speed_mps": float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
-                                                      cl[j])),
-            "tas_at_cl_max_mps": float(h["tas_mps"][j]),
-            "weight_n": float(h["weight_n"][j]),
-            "density_kgm3": float(h["density_kgm3"][j]),
-            "load_factor_at_cl_max": float(h["lift_n"][j] / h["weight_n"][j]),
-        }
-        # the minimum speed up to the stall (the C_L peak: the mush after it is not the stall), as
-        # EAS so that the sinking does not bias it through density
-        eas = equivalent_airspeed(h["tas_mps"], h["density_kgm3"])
-        k = int(np.argmin(eas[: j + 1]))
-        figures.update({
-            "minimum_tas_mps": float(h["tas_mps"][k]),
-            "minimum_eas_mps": float(eas[k]),
-            "density_at_minimum_kgm3": float(h["density_kgm3"][k]),
-            "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-            "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-        })
+    figures = stall_figures(ac, h)
+    if figures:
+        cl_max = figures["cl_max"]
         if status == "ok" and float(np.max(h["alpha_rad"])) < ac.aero.alpha_stall_rad:
             status = "stall_not_reached"
             message = (f"stall: the aircraft sank {STALL_HEIGHT_ALLOWANCE_M:.0f} m before alpha reached the stall "
                        f"angle {math.degrees(ac.aero.alpha_stall_rad):.1f} deg (highest "
-                       f"{math.degrees(float(np.max(h['alpha_rad']))):.1f} deg); C_L peaked at {cl[j]:.3f}")
+                       f"{math.degrees(float(np.max(h['alpha_rad']))):.1f} deg); C_L peaked at {cl_max:.3f}")
         elif status == "ok":
-            message = (f"stall: C_Lmax {cl[j]:.3f} reached at alpha {math.degrees(h['alpha_rad'][j]):.1f} deg")
+            message = (f"stall: C_Lmax {cl_max:.3f} reached at alpha "
+                       f"{math.degrees(figures['alpha_at_cl_max_rad']):.1f} deg")
         elif status == "time_limit":
-            message = ("stall: the elevator could not reach the stall within the time limit; C_L peaked at "
-                       f"{cl[j]:.3f}")
+            message = f"stall: the elevator could not reach the stall within the time limit; C_L peaked at {cl_max:.3f}"
     return FlightResult("stall", status, message, h, figures, t)
 
 
@@ -1134,6 +1130,7 @@ __all__ = [
     "max_level_speed",
     "open_session",
     "stall",
+    "stall_figures",
     "steady_climb",
     "trim",
     "trimmed_session",

@@ -11,6 +11,9 @@ from ..autopilot import (
     PITCH_AIRSPEED,
     PITCH_ALTITUDE,
     PITCH_OFF,
+    STALL_ENTRY_RATE_MPS2,
+    STALL_MAX_SIN_GAMMA,
+    STALL_THROTTLE_RAMP_S,
     THROTTLE_AIRSPEED,
     THROTTLE_OFF,
     AutopilotGains,
@@ -81,11 +84,19 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
         _prop("ap/gain/altitude-k", g.altitude_k), _prop("ap/gain/climb-rate-max-fps", g.climb_rate_max_fps),
         _prop("ap/gain/speed-pitch-kp", g.speed_pitch_kp), _prop("ap/gain/speed-pitch-ki", g.speed_pitch_ki),
         _prop("ap/gain/throttle-kp", g.throttle_kp), _prop("ap/gain/throttle-ki", g.throttle_ki),
+        _prop("ap/stall-entry-on", 0), _prop("ap/stall-entry-throttle", 0), _prop("ap/stall-entry-altitude-ft", 0),
+        _prop("ap/gain/stall-entry-rate-fps2", STALL_ENTRY_RATE_MPS2 / u.FOOT),
+        _prop("ap/gain/stall-max-sin-gamma", STALL_MAX_SIN_GAMMA),
+        _prop("ap/gain/stall-throttle-ramp-s", STALL_THROTTLE_RAMP_S),
     ])
     return f"""<?xml version="1.0"?>
 <!-- uavflight autopilot: inner attitude loops and outer flight-path / airspeed loops, gains
      designed from this aircraft's derivatives at qbar = {q:.4g} psf and scheduled with 1/qbar.
      Heading: ap/heading-hold-on 1 banks (up to 10 deg) towards ap/heading-cmd-rad.
+     Stall entry: ap/stall-entry-on 1 (with altitude hold) closes the throttle from
+            ap/stall-entry-throttle over ap/gain/stall-throttle-ramp-s and lowers the altitude
+            target from ap/stall-entry-altitude-ft along the path that slows the aircraft at
+            ap/gain/stall-entry-rate-fps2 (14 CFR 23.201: at most 1 kt/s).
      Modes: ap/pitch-mode 0 off, 1 altitude hold, 2 airspeed on elevator;
             ap/throttle-mode 0 off, 1 airspeed on throttle (ap/cl-hold-on 1: airspeed for ap/cl-cmd).
      Outputs ap/elevator-cmd-norm, ap/aileron-cmd-norm, ap/rudder-cmd-norm, ap/throttle-cmd-norm
@@ -107,6 +118,54 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
     <fcs_function name="ap/speed-error-fps">
       <function><difference><property>ap/airspeed-target-fps</property>
         <property>velocities/vt-fps</property></difference></function>
+    </fcs_function>
+  </channel>
+
+  <channel name="ap-stall-entry">
+    <!-- resets the entry's two integrators (time and height) while the entry is off -->
+    <fcs_function name="ap/stall-entry-trigger">
+      <function><difference><property>ap/stall-entry-on</property><value>1</value></difference></function>
+    </fcs_function>
+    <pid name="ap/stall-entry-elapsed-s">
+      <input>ap/stall-entry-on</input>
+      <kp>0</kp>
+      <ki type="rect">1</ki>
+      <trigger>ap/stall-entry-trigger</trigger>
+    </pid>
+    <!-- the path angle at which thrust, drag and gravity slow the aircraft at the entry rate -->
+    <fcs_function name="ap/stall-path-sin-gamma">
+      <function><quotient>
+        <sum>
+          <quotient><difference><property>propulsion/engine/thrust-lbs</property>
+            <property>forces/fwx-aero-lbs</property></difference><property>inertia/mass-slugs</property></quotient>
+          <property>ap/gain/stall-entry-rate-fps2</property>
+        </sum>
+        <value>{u.G0 / u.FOOT:.10g}</value>
+      </quotient></function>
+      <clipto><min>-ap/gain/stall-max-sin-gamma</min><max>0</max></clipto>
+    </fcs_function>
+    <fcs_function name="ap/stall-path-climb-rate-fps">
+      <function><product><property>velocities/vt-fps</property><property>ap/stall-path-sin-gamma</property></product></function>
+    </fcs_function>
+    <pid name="ap/stall-path-height-ft">
+      <input>ap/stall-path-climb-rate-fps</input>
+      <kp>0</kp>
+      <ki type="rect">1</ki>
+      <trigger>ap/stall-entry-trigger</trigger>
+    </pid>
+    <fcs_function name="ap/altitude-target-ft">
+      <function><ifthen><gt><property>ap/stall-entry-on</property><value>0.5</value></gt>
+        <sum><property>ap/stall-entry-altitude-ft</property><property>ap/stall-path-height-ft</property></sum>
+        <property>ap/altitude-cmd-ft</property></ifthen></function>
+    </fcs_function>
+    <fcs_function name="ap/stall-throttle-norm">
+      <function><product>
+        <gt><property>ap/stall-entry-on</property><value>0.5</value></gt>
+        <property>ap/stall-entry-throttle</property>
+        <max><value>0</value><difference><value>1</value>
+          <quotient><property>ap/stall-entry-elapsed-s</property><property>ap/gain/stall-throttle-ramp-s</property></quotient>
+        </difference></max>
+      </product></function>
     </fcs_function>
   </channel>
 
@@ -182,7 +241,7 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
     <!-- outer loop A, altitude: climb-rate command, then flight-path command -->
     <fcs_function name="ap/climb-rate-cmd-fps">
       <function><product><property>ap/gain/altitude-k</property>
-        <difference><property>ap/altitude-cmd-ft</property><property>position/h-sl-ft</property></difference>
+        <difference><property>ap/altitude-target-ft</property><property>position/h-sl-ft</property></difference>
       </product></function>
       <clipto><min>-ap/gain/climb-rate-max-fps</min><max>ap/gain/climb-rate-max-fps</max></clipto>
     </fcs_function>
@@ -261,8 +320,11 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
       <trigger>ap/throttle-trigger</trigger>
     </pid>
     <fcs_function name="ap/throttle-cmd-norm">
-      <function><product><eq><property>ap/throttle-mode</property><value>{THROTTLE_AIRSPEED}</value></eq>
-        <property>ap/throttle-pid</property></product></function>
+      <function><sum>
+        <product><eq><property>ap/throttle-mode</property><value>{THROTTLE_AIRSPEED}</value></eq>
+          <property>ap/throttle-pid</property></product>
+        <property>ap/stall-throttle-norm</property>
+      </sum></function>
       <clipto><min>-1</min><max>1</max></clipto>
     </fcs_function>
   </channel>
