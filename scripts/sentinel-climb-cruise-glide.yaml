@@ -13,6 +13,9 @@ segments:
   - cruise: {name: level-off, time_s: 60, tas_mps: 37}
   - cruise: {time_s: 120, tas_mps: 37}
   - glide: {to_altitude_m: 400}
+  # 14 CFR 23.201 enters the stall from trimmed flight: level off (engine restarted) at the glide's
+  # speed, about 1.3 V_S, then slow at 0.9 kt/s
+  - trim: {name: stall-entry, hold_s: 5}
   - stall: {}
 checks:
   # 3 %: the book's time-to-climb integral (eq. 4.6 over altitude) takes the level-flight polar and
@@ -34,5 +37,8 @@ checks:
   - {quantity: sink_rate_mps, segment: glide, within_percent_of_book: 2}
   # 1 %: C_L at the stall is the table's peak; only the slow dynamic entry adds to it
   - {quantity: stall_speed_mps, segment: stall, within_percent_of_book: 1}
+  # 14 CFR 23.201(b) allows an entry of at most 1 kt/s (0.514 m/s^2); the autopilot's entry aims
+  # at 0.9 kt/s, and the wing sinking below the commanded path near the stall slows it further
+  - {quantity: deceleration_mps2, segment: stall, at_most: 0.514}
   # the 1-g stall speed at 500 m is 23.5 m/s: a trim at 20 m/s must say why it cannot be made
   - {quantity: trim, at: {altitude_m: 500, tas_mps: 20}, expect: beyond_stall}

@@ -522,7 +522,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_glide)
 
-    p = sub.add_parser("stall", help="idle deceleration to the stall, wings level")
+    p = sub.add_parser("stall", help="the certification stall entry (idle, 0.9 kt/s), wings level, to the stall")
     p.add_argument("spec", help="aircraft spec (YAML)")
     p.add_argument("--altitude-m", type=float, default=1000.0)
     p.add_argument("-o", "--output")

@@ -180,6 +180,8 @@ def test_export_script_command_writes_a_run_jsbsim_can_load(tmp_path):
     run = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, timeout=120,
                          env=env, cwd=tmp_path)
     assert run.returncode == 0, run.stderr
-    assert float(run.stdout.strip().splitlines()[-1]) > 100.0  # the whole flight, not a failed start
+    end_s = float(run.stdout.strip().splitlines()[-1])
+    assert end_s > 100.0  # the whole flight, not a failed start
     rows = (out / "card.csv").read_text().splitlines()
-    assert len(rows) > 300 and rows[0].startswith("Time,")
+    # one row every sample_s (0.5 s) over the whole run, after the header
+    assert rows[0].startswith("Time,") and len(rows) - 1 >= end_s / 0.5 - 1

@@ -17,6 +17,9 @@ import numpy as np
 import pytest
 
 from uavflight.flighttest import load_script, run_script
+from uavflight.maneuvers import Aircraft, stall
+from uavflight.spec import load_spec
+from uavflight.units import KNOT
 
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPTS = ROOT / "scripts"
@@ -38,6 +41,11 @@ def copy_script(name: str, dest: Path, old: str | None = None, new: str | None =
     dest.parent.mkdir(parents=True, exist_ok=True)
     dest.write_text(text)
     return dest
+
+
+def _aerosonde_checks() -> int:
+    """How many checks the bundled Aerosonde script has (the failing-check tests change one)."""
+    return len(load_script(SCRIPTS / "aerosonde-endurance.yaml").checks)
 
 
 def uavflight(*args: str, cwd: Path | None = None) -> subprocess.Popen:
@@ -125,7 +133,7 @@ def test_segments_fly_in_one_session_the_state_carried_on(aerosonde):
         # re-trim steps nothing), and the fuel carries on through the re-trim
         assert h1["time_s"][0] == h0["time_s"][-1], name
         assert h1["fuel_kg"][0] == h0["fuel_kg"][-1], name
-        if name != "retrim":  # a trim re-initialises position and speed; nothing else jumps
+        if f.maneuver != "trim":  # a trim re-initialises position and speed; nothing else jumps
             assert h1["altitude_m"][0] == h0["altitude_m"][-1], name
             assert h1["tas_mps"][0] == h0["tas_mps"][-1], name
     fuel = np.concatenate([f.history["fuel_kg"] for f in flights])
@@ -203,6 +211,36 @@ checks:
         run.flights["cruise"].history["altitude_m"][-1], abs=1e-6)
 
 
+def test_a_stall_segment_flies_the_stall_maneuvers_entry(tmp_path):
+    """One stall procedure: the flight-test segment and :func:`~uavflight.maneuvers.stall` both hand
+    the entry to the autopilot's JSBSim stall entry, from a level trim at 1.3 V_S."""
+    spec = load_spec(AIRCRAFT / "sentinel.yaml")
+    ac = Aircraft.generate(spec, tmp_path / "ac")
+    v0 = 1.3 * ac.stall_speed_mps(1000.0)
+    script = tmp_path / "s.yaml"
+    script.write_text(f"""aircraft: {AIRCRAFT}/sentinel.yaml
+initial: {{altitude_m: 1000, tas_mps: {v0!r}}}
+sample_s: 0.05
+segments:
+  - trim: {{hold_s: 0}}
+  - stall: {{}}
+checks:
+  - {{quantity: deceleration_mps2, segment: stall, at_most: 0.514}}
+""")
+    flown = run_script(load_script(script), tmp_path / "out").flights["stall"]
+    own = stall(ac, 1000.0)
+    assert flown.ok and own.ok, (flown.message, own.message)
+    # the same trim and the same entry inside JSBSim at the same step, sampled at the same times:
+    # the same flight, so every figure agrees to rounding (measured: 2e-11)
+    assert flown.figures.keys() >= own.figures.keys()
+    for key, value in own.figures.items():
+        assert flown.figures[key] == pytest.approx(value, rel=1e-9), key
+    # the entry is the rule's: at most 1 kt/s anywhere, the throttle closed after its 10 s ramp
+    assert flown.figures["peak_deceleration_mps2"] <= 1.0 * KNOT
+    h = flown.history
+    assert h["throttle"][0] > 0.1 and np.all(h["throttle"][h["time_s"] - h["time_s"][0] > 10.05] < 1e-9)
+
+
 # ----------------------------------------------------------------------------- a changed number fails
 
 
@@ -240,8 +278,9 @@ def test_the_changed_check_fails_in_the_terminal(failing):
     assert err == pytest.approx(100 * (sim / ref - 1), abs=0.01)
     assert margin == pytest.approx(0.1 - abs(err), abs=0.0101)
     assert margin < 0
-    assert sum(line.startswith("PASS") for line in t.stdout.splitlines()) == 7
-    assert "8 checks in 1 scripts: 7 passed, 1 failed" in t.stdout
+    n = _aerosonde_checks()
+    assert sum(line.startswith("PASS") for line in t.stdout.splitlines()) == n - 1
+    assert f"{n} checks in 1 scripts: {n - 1} passed, 1 failed" in t.stdout
     assert "Traceback" not in t.stderr
 
 
@@ -250,7 +289,8 @@ def test_the_changed_check_fails_in_junit_xml(failing):
     root = ET.parse(tmp / "junit.xml").getroot()
     assert_valid_junit(root)
     suite = root.find("testsuite")
-    assert (suite.get("name"), suite.get("tests"), suite.get("failures")) == ("aerosonde-endurance", "8", "1")
+    expected = ("aerosonde-endurance", str(_aerosonde_checks()), "1")
+    assert (suite.get("name"), suite.get("tests"), suite.get("failures")) == expected
     failed = [c for c in suite.findall("testcase") if c.find("failure") is not None]
     assert [c.get("name") for c in failed] == ["glide_ratio glide"]
     message = failed[0].find("failure").get("message")
@@ -262,14 +302,14 @@ def test_the_changed_check_fails_in_junit_xml(failing):
     for seg in doc["segments"]:
         header = (out / f"{seg}.csv").read_text().splitlines()[0]
         assert header.startswith("time_s,") and "altitude_m" in header
-    assert len(doc["segments"]) == 9
+    assert len(doc["segments"]) == len(load_script(SCRIPTS / "aerosonde-endurance.yaml").segments)
 
 
 def test_the_changed_check_fails_under_pytest(failing):
     tmp, r = failing
     p = r["pytest"]
     assert p.returncode == 1, p.stdout + p.stderr
-    assert "1 failed, 7 passed" in p.stdout
+    assert f"1 failed, {_aerosonde_checks() - 1} passed" in p.stdout
     assert "FAIL glide_ratio glide: simulated" in p.stdout and "allowed +-0.1 %" in p.stdout
     root = ET.parse(tmp / "pytest.xml").getroot()  # pytest's own JUnit XML carries the same verdicts
     cases = root.iter("testcase")
@@ -281,13 +321,14 @@ def test_the_changed_check_fails_in_the_report(failing):
     rep = r["report"]
     assert rep.returncode == 1, rep.stdout + rep.stderr
     page = (tmp / "report" / "index.html").read_text()
-    assert "FAILED: 7 of 8 checks passed" in page
+    n = _aerosonde_checks()
+    assert f"FAILED: {n - 1} of {n} checks passed" in page
     row = re.search(r'<tr class="fail" id="row-\d+">(.*?)</tr>', page).group(1)
     assert "glide_ratio" in row and "within 0.1 % of the book (as flown)" in row and "FAIL" in row
     assert page.count('<tr class="fail" id="row-') == 1
     assert '<img src="data:image/png;base64,' in page  # the segment histories, embedded
     md = (tmp / "report" / "report.md").read_text()
-    assert "**FAILED: 7 of 8 checks passed" in md and "segment_histories.png" in md
+    assert f"**FAILED: {n - 1} of {n} checks passed" in md and "segment_histories.png" in md
     assert (tmp / "report" / "segment_histories.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -44,8 +44,10 @@ checks to make on what was flown. Every key names its unit; values are SI (angle
     ``to_altitude_m``; ``tas_mps`` (default: the (L/D)max speed at the start altitude),
     ``max_time_s`` (1800). Engine stopped (electric: unpowered), airspeed held with elevator.
 ``stall``
-    ``max_time_s`` (180). Idle, altitude held, until the wing stalls (alpha 3 deg past C_Lmax) or
-    100 m is lost. Only a ``trim`` may follow.
+    ``max_time_s`` (180). The certification entry (14 CFR 23.201), as :func:`~uavflight.maneuvers.stall`
+    flies it: the throttle closes over 10 s and the altitude hold flies the gentle descent that
+    slows the aircraft at 0.9 kt/s, until 3 s after alpha passes the stall angle (or 3 deg past
+    it). Losing 250 m first ends it with ``stall_not_reached``. Only a ``trim`` may follow.
 ``elevator_doublet``
     ``amplitude_deg`` (elevator deflection; positive: trailing edge down first), ``duration_s``
     (both halves), ``hold_s`` (free response after it, default 5). Stick and throttle frozen at

@@ -130,8 +130,8 @@ class _Evaluator:
             comparison = self._segment_comparison(check, q, flight)
             if comparison is not None:
                 return self._judge_comparison(check, q, comparison)
-            key = {"fuel_used_kg": "fuel_used_kg", "energy_used_j": "energy_used_j"}[q.name]
-            return self._judge(check, q, flight.figures.get(key, math.nan), flight.message)
+            # a figure of the flown segment itself (fuel used, the stall's minimum speed, ...)
+            return self._judge(check, q, flight.figures.get(q.name, math.nan), flight.message)
         return self._judge_comparison(check, q, self._point_comparison(check, q))
 
     def _trim(self, check: Check, q: Quantity) -> CheckResult:

@@ -7,7 +7,6 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from .. import book
 from .. import units as u
 from ..fdm import STANDARD_CHANNELS, Recorder, Session
 from ..jsbsim_xml.script import (
@@ -24,6 +23,7 @@ from ..maneuvers import (
     TimeHistory,
     TrimResult,
     cruise_figures,
+    stall_figures,
     trimmed_session,
 )
 from .language import (
@@ -213,7 +213,9 @@ def _ok_message(seg: Segment, f: Mapping[str, float], how: str) -> str:
         return f"glided to {seg.to_altitude_m:g} m in {t:.1f} s, glide ratio {f.get('glide_ratio', math.nan):.3f}"
     if isinstance(seg, StallSegment):
         return (f"{how}: C_Lmax {f.get('cl_max', math.nan):.4f} at alpha "
-                f"{math.degrees(f.get('alpha_at_cl_max_rad', math.nan)):.2f} deg")
+                f"{math.degrees(f.get('alpha_at_cl_max_rad', math.nan)):.2f} deg; minimum "
+                f"{f.get('minimum_eas_mps', math.nan):.2f} m/s EAS, entered at "
+                f"{f.get('deceleration_mps2', math.nan) / u.KNOT:.2f} kt/s")
     if isinstance(seg, ElevatorDoublet):
         return f"doublet +-{abs(seg.amplitude_deg):g} deg over {seg.duration_s:g} s, then {seg.hold_s:g} s free"
     return f"{how} ({t:.1f} s)"
@@ -252,14 +254,6 @@ def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> dict[str, flo
                  density_kgm3=float(np.mean(h["density_kgm3"][half])), lift_n=float(np.mean(h["lift_n"][half])),
                  drag_n=float(np.mean(h["drag_n"][half])), thrust_n=float(np.mean(h["thrust_n"][half])),
                  weight_n=float(np.mean(h["weight_n"][half])))
-    elif isinstance(seg, StallSegment) and len(h) > 2:
-        # as maneuvers.stall: C_Lmax is the largest aerodynamic lift coefficient reached
-        cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
-        j = int(np.argmax(cl))
-        f.update(cl_max=float(cl[j]), alpha_at_cl_max_rad=float(h["alpha_rad"][j]),
-                 stall_speed_mps=float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j],
-                                                        ac.spec.wing.area_m2, cl[j])),
-                 tas_at_cl_max_mps=float(h["tas_mps"][j]), weight_n=float(h["weight_n"][j]),
-                 density_kgm3=float(h["density_kgm3"][j]),
-                 load_factor_at_cl_max=float(h["lift_n"][j] / h["weight_n"][j]))
+    elif isinstance(seg, StallSegment):
+        f.update(stall_figures(ac, h))  # as maneuvers.stall, which flies the same entry
     return f

@@ -26,8 +26,6 @@ DEFAULT_RESERVE_MAX_S = 48 * u.HOUR
 ELECTRIC_SPINUP_S = 2.0
 MID_FLIGHT_SPINUP_S = 0.0
 THROTTLE_GUESS = 0.5  # trim's starting throttle (maneuvers' default)
-STALL_PAST_RAD = 3.0 * u.DEGREE  # the stall ends this far past the alpha of C_Lmax (maneuvers.stall)
-STALL_ALTITUDE_LOSS_M = 100.0
 DEPARTED_ANGLE_RAD = 60.0 * u.DEGREE
 STALLED_PAST_RAD = 12.0 * u.DEGREE  # alpha this far past C_Lmax outside a stall segment: departed
 HEADING_RAD = 0.0  # every initial condition heads north; the heading hold keeps it
@@ -170,6 +168,10 @@ QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
              comparison="sink rate", book_kinds=("glide",)),
     Quantity("stall_speed_mps", "m/s", "1-g speed at the C_Lmax reached (eq. 3.5)", segment_kinds=("stall",),
              comparison="stall speed", book_kinds=("stall",)),
+    Quantity("minimum_eas_mps", "m/s", "the minimum equivalent airspeed up to the C_L peak: the stall speed "
+             "as 14 CFR 23.49 defines it and a handbook prints", segment_kinds=("stall",)),
+    Quantity("deceleration_mps2", "m/s^2", "the stall entry's deceleration from 1.1 times the minimum speed "
+             "down to it (FAA AC 25-7; 14 CFR 23.201 allows 1 kt/s = 0.514 m/s^2)", segment_kinds=("stall",)),
     Quantity("altitude_m", "m", "altitude, every sample of the segment after after_s",
              segment_kinds=SEGMENT_KINDS, band=True),
     Quantity("tas_mps", "m/s", "true airspeed, every sample of the segment after after_s",

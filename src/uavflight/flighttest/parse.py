@@ -12,6 +12,7 @@ from typing import Any
 import yaml
 
 from ..errors import SpecError
+from ..maneuvers import STALL_HEIGHT_ALLOWANCE_M
 from ..spec import NAME_PATTERN, AircraftSpec, load_spec
 from ..validation import Checker, fmt, fmt_g
 from .language import (
@@ -24,7 +25,6 @@ from .language import (
     DT_S,
     QUANTITIES,
     SEGMENT_KINDS,
-    STALL_ALTITUDE_LOSS_M,
     TRIM_STATUSES,
     Check,
     ClimbSegment,
@@ -172,7 +172,7 @@ def _plan_altitudes(initial: InitialCondition, segments: Sequence[Segment]) -> l
         if isinstance(s, ClimbSegment | GlideSegment):
             end = s.to_altitude_m
         elif isinstance(s, StallSegment):
-            end = start - STALL_ALTITUDE_LOSS_M
+            end = start - STALL_HEIGHT_ALLOWANCE_M
         out.append(_Planned(start, end))
         h = end
     return out

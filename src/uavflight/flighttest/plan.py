@@ -18,6 +18,9 @@ from ..jsbsim_xml.script import (
     Test,
 )
 from ..maneuvers import (
+    STALL_HEIGHT_ALLOWANCE_M,
+    STALL_PAST_RAD,
+    STALL_RECORD_AFTER_S,
     Aircraft,
     cruise_lift_coefficient,
     loiter_lift_coefficient,
@@ -28,8 +31,6 @@ from .language import (
     DEFAULT_RESERVE_MAX_S,
     DT_S,
     HEADING_RAD,
-    STALL_ALTITUDE_LOSS_M,
-    STALL_PAST_RAD,
     ClimbSegment,
     CruiseSegment,
     ElevatorDoublet,
@@ -182,7 +183,7 @@ def _throttle_fixed(value: Expr) -> list[Set]:
 AUTOPILOT_OFF: tuple[Set, ...] = (
     Set("ap/pitch-mode", Const(PITCH_OFF)), Set("ap/throttle-mode", Const(THROTTLE_OFF)),
     Set("ap/cl-hold-on", Const(0)), Set("ap/wings-level-on", Const(0)), Set("ap/heading-hold-on", Const(0)),
-    Set("ap/yaw-damper-on", Const(0)), Set(ELEVATOR_CMD, Const(0)))
+    Set("ap/yaw-damper-on", Const(0)), Set("ap/stall-entry-on", Const(0)), Set(ELEVATOR_CMD, Const(0)))
 
 
 def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
@@ -322,18 +323,32 @@ def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
             ), seg.max_time_s))
             tas = v
         elif isinstance(seg, StallSegment):
+            # maneuvers.stall's entry (14 CFR 23.201): the autopilot's stall entry closes the
+            # throttle from its setting now and, under altitude hold, flies the descending path of a
+            # 0.9 kt/s deceleration from the altitude held now; then STALL_RECORD_AFTER_S more once
+            # alpha passes the stall
             allow_stall = True
-            sets += [*_throttle_fixed(_k(0)), Set("ap/cl-hold-on", _k(0)),
+            sets += [Set("ap/stall-entry-throttle", Prop("systems/throttle/demand-norm")),
+                     *_throttle_fixed(_k(0)), Set("ap/cl-hold-on", _k(0)),
                      *_pitch(PITCH_ALTITUDE, pitch, _LEVEL_THETA), Set(ELEVATOR_CMD, _k(0)),
-                     Set(STALL_FLOOR_FT, Difference(Prop(H_FT), _k(STALL_ALTITUDE_LOSS_M / u.FOOT))),
+                     Set("ap/stall-entry-altitude-ft", Prop("ap/altitude-cmd-ft")), Set("ap/stall-entry-on", _k(1)),
+                     Set(STALL_FLOOR_FT, Difference(Prop(H_FT), _k(STALL_HEIGHT_ALLOWANCE_M / u.FOOT))),
                      _timer(seg.max_time_s, dt)]
             pitch, throttle_mode = PITCH_ALTITUDE, THROTTLE_OFF
-            stages.append(Stage(tuple(sets), (
-                EndTest("ok", Test(ALPHA, "gt", _k(ac.aero.alpha_stall_rad + STALL_PAST_RAD)), "stalled"),
-                EndTest("ok", Test(H_FT, "lt", Prop(STALL_FLOOR_FT)),
-                        f"lost {STALL_ALTITUDE_LOSS_M:g} m before alpha passed the stall"),
-                _time_is_up("time_limit", f"did not stall in {seg.max_time_s:g} s"),
-            ), seg.max_time_s))
+            floor = f"lost {STALL_HEIGHT_ALLOWANCE_M:g} m"
+            stages += [
+                Stage(tuple(sets), (
+                    EndTest("ok", Test(ALPHA, "gt", _k(ac.aero.alpha_stall_rad)), "alpha passed the stall"),
+                    EndTest("stall_not_reached", Test(H_FT, "lt", Prop(STALL_FLOOR_FT)),
+                            f"{floor} before alpha reached the stall angle"),
+                    _time_is_up("time_limit", f"did not stall in {seg.max_time_s:g} s"),
+                ), seg.max_time_s),
+                Stage((_timer(STALL_RECORD_AFTER_S, dt),), (
+                    EndTest("ok", Test(ALPHA, "gt", _k(ac.aero.alpha_stall_rad + STALL_PAST_RAD)), "stalled"),
+                    _time_is_up("ok", "stalled"),
+                    EndTest("ok", Test(H_FT, "lt", Prop(STALL_FLOOR_FT)), f"stalled; {floor}"),
+                ), STALL_RECORD_AFTER_S),
+            ]
         elif isinstance(seg, ElevatorDoublet):
             a = math.radians(seg.amplitude_deg) / ac.aero.elevator_limit_rad
             half = 0.5 * seg.duration_s
