@@ -27,6 +27,7 @@ from .atmosphere import density, equivalent_airspeed
 from .autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, PITCH_OFF, THROTTLE_AIRSPEED, THROTTLE_OFF
 from .fdm import DEFAULT_DT_S, STANDARD_CHANNELS, Channel, Recorder, Session
 from .geometry import Geometry
+from .jsbsim_xml.propulsion import ignition
 from .propulsion import build_propulsion
 from .spec import AircraftSpec
 
@@ -255,7 +256,8 @@ def _start_propulsion(sess: Session, ac: Aircraft, throttle: float) -> None:
     if ac.electric:
         return
     sess["fcs/mixture-cmd-norm"] = 1.0
-    sess["propulsion/magneto_cmd"] = 3
+    for name, value in ignition(True):
+        sess[name] = value
     sess["propulsion/set-running"] = -1
 
 
@@ -918,7 +920,8 @@ def glide(ac: Aircraft, altitude_m: float, tas_mps: float | None = None, duratio
         return _failed_trim("glide", t)
     sess["fcs/throttle-cmd-norm"] = 0.0
     if not ac.electric:
-        sess["propulsion/magneto_cmd"] = 0
+        for name, value in ignition(False):
+            sess[name] = value
     _engage(sess, t, PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=v)
     flight = _Flight(sess, ac, "glide", sample_s, progress)
     status, message = flight.fly(duration_s)

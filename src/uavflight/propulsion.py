@@ -704,8 +704,21 @@ def _piston_terms(engine: PistonEngineModel, altitude_m: float, rpm: ArrayLike, 
     indicated_hp = m_fuel * FGPISTON_LB_PER_KG * 3600 / isfc_lb_hph
     per_pa_hp = engine.displacement_m3 * n / (4 * FGPISTON_HP_CONSTANT)  # four-stroke
     pumping_hp = (map_pa - p_amb) * engine.volumetric_efficiency * per_pa_hp
-    friction_hp = -(engine.dynamic_fmep_pa_per_mps * mps * FOOT + engine.static_fmep_pa) * per_pa_hp
-    return indicated_hp * HORSEPOWER, pumping_hp * HORSEPOWER, friction_hp * HORSEPOWER
+    return indicated_hp * HORSEPOWER, pumping_hp * HORSEPOWER, -friction_power_w(engine, n)
+
+
+def friction_power_w(engine: PistonEngineModel, rpm: ArrayLike) -> np.ndarray | float:
+    """Power the engine's friction absorbs at ``rpm``, FMEP = static + dynamic x mean piston speed [W].
+
+    FGPiston subtracts it while the engine runs. Friction MEP is what motoring an unfired engine
+    measures, so a stopped engine turned by its windmilling propeller absorbs the same power;
+    FGPiston leaves it out then (its FMEP is 0 unless running), and the generated power system
+    puts it back (:mod:`uavflight.jsbsim_xml.propulsion`).
+    """
+    n = np.maximum(np.asarray(rpm, dtype=float), 0.0)
+    fmep = engine.dynamic_fmep_pa_per_mps * _mean_piston_speed_fps(n, engine.stroke_in) * FOOT + engine.static_fmep_pa
+    power = fmep * engine.displacement_m3 * n / (4 * FGPISTON_HP_CONSTANT) * HORSEPOWER  # four-stroke
+    return float(power) if np.ndim(power) == 0 else power
 
 
 def piston_power_w(engine: PistonEngineModel, altitude_m: float, rpm: ArrayLike,

@@ -1126,8 +1126,8 @@ class _Validator:
             cause = (f"the real aircraft glides with {100 * abs(more):.0f} % {'more' if more > 0 else 'less'} "
                      f"parasite drag than the generated one, "
                      f"{'at about the same e' if same_e else 'and a different e'}"
-                     f" (the spec's C_D0, and the generated propeller's windmilling drag, which may be "
-                     f"lighter than the real one's)"
+                     f" (the spec's C_D0 and e, and the generated propeller's windmilling drag, which the "
+                     f"stopped engine's friction and pumping set)"
                      if fit is not None else "")
             parts.append(f"the published speed and ratio together imply C_D0 {cd0_pub:.4f}, e {e_pub:.2f}"
                          + (f": {cause}" if cause else "") + "; more parasite drag at the same k raises the "

@@ -77,6 +77,22 @@ def test_max_level_speed_at_altitude_ignores_an_overspeed_propeller_balance(sent
     assert r.max_level_speed_mps < max_level_speed(sentinel, 0.0).max_level_speed_mps
 
 
+def test_a_stopped_engines_friction_never_holds_a_restarting_engine_stopped(tmp_path):
+    """At closed throttle the Aerosonde's 1.3 hp engine indicates 0.03 hp, below FGPiston's
+    0.125 hp running threshold: FGPiston stops it, and restarts it (spark, fuel, rpm) once the
+    throttle opens, as a trim's throttle iterations do. The stopped-engine friction (0.15 hp at
+    7,800 rpm) must not be charged to that restart. With the friction on whenever the engine was
+    not running (the first version), trims of a reused session above 34 m/s failed, thrust short,
+    and the maximum-speed search ended there; now only an ignition switched off, or no fuel,
+    brings the friction on."""
+    ac = Aircraft.generate(load_spec(ROOT / "aircraft" / "aerosonde.yaml"), tmp_path / "aerosonde")
+    r = max_level_speed(ac, 0.0)
+    assert r.status == "ok", r.message
+    rated = build_propulsion(ac.spec).propeller.rated_rpm
+    assert r.trim.throttle > 0.998 and r.trim.propeller_rpm > 0.9 * rated
+    assert r.max_level_speed_mps > 34.0
+
+
 def test_max_level_speed_near_the_ceiling_starts_slower(tmp_path):
     """Near its absolute ceiling the 172 holds level flight only about the minimum-power speed,
     below the (L/D)max speed the search starts from; it then starts again at 1.3 V_S."""

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from uavflight import propulsion as pm
-from uavflight.jsbsim_xml.propulsion import propulsion_xml
+from uavflight.jsbsim_xml.propulsion import ignition, propulsion_xml
 from uavflight.spec import load_spec
 from uavflight.units import FOOT, HORSEPOWER, KILOWATT_HOUR, POUND_FORCE, POUND_MASS
 
@@ -157,6 +157,37 @@ def test_piston_power_matches_the_python_engine_model(tunnel_root, altitude_m):
         assert t.shaft_power_w == pytest.approx(expected, rel=0.005)
         op = pm.operating_point(spec, t.axial_speed_mps, altitude_m, throttle)
         assert rpm == pytest.approx(op.engine_rpm, rel=0.005)
+
+
+@pytest.mark.parametrize("name", ["sentinel", "c172"])
+def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tunnel_root, name):
+    """Engine stopped (magnetos off, throttle closed) in a glide's head wind: FGPiston alone would
+    charge the windmilling propeller only its pumping loss (it zeroes FMEP unless running); the
+    generated power system puts the motoring friction back, so the shaft power is the Python
+    model's pumping plus friction at the rpm the propeller windmills at (0.5 %, as the running
+    engine's steady state is checked above)."""
+    spec = spec_of(name)
+    model = pm.build_propulsion(spec)
+    t = Tunnel(tunnel_root, spec, 0.6 * model.propeller.design_speed_mps, 1000.0, throttle=0.0)
+    for name, value in ignition(False):
+        t.fdm[name] = value
+    t.run(20.0)
+    assert t.fdm["propulsion/set-running"] == 0
+    rpm = t.fdm["propulsion/engine/engine-rpm"]
+    assert rpm > 0.5 * model.piston.idle_rpm  # windmilling (the magnetos, not the rpm, keep it stopped)
+    friction = pm.friction_power_w(model.piston, rpm)
+    # 1e-3: the system reads the rpm of the step before (systems run before propulsion), and the
+    # heavy generated propeller is still settling towards its windmilling rpm (4e-5 measured)
+    assert t.fdm["propulsion/engine/friction-hp"] * HORSEPOWER == pytest.approx(friction, rel=1e-3)
+    _, pumping, _ = pm._piston_terms(model.piston, 1000.0, rpm, 0.0)
+    assert t.shaft_power_w == pytest.approx(float(pumping) - friction, rel=0.005)
+    assert t.thrust_n < 0  # the windmilling propeller drags
+    # running again: FGPiston's own friction, none added on top
+    for name, value in ignition(True):
+        t.fdm[name] = value
+    t.fdm["propulsion/set-running"] = -1
+    t.run(1.0)
+    assert t.fdm["propulsion/engine/friction-hp"] == 0.0
 
 
 def test_piston_full_throttle_rpm_is_sensible(tunnel_root):

@@ -174,3 +174,17 @@ def test_xml_files_parse_and_expose_the_properties(name):
         tank = root.find("tank")
         assert float(tank.find("contents").text) == spec.mass.fuel_kg
     assert all(" = " in line for line in px.header_lines)
+
+
+def test_friction_power_is_fmep_times_swept_volume_per_two_revolutions():
+    """A four-stroke's friction power is FMEP V_d N/120 [W], FMEP = static + dynamic x 2 S N/60
+    (hand formula in SI; FGPiston writes the same with its own hp constant)."""
+    e = pm.build_propulsion(spec_of("c172")).piston
+    for rpm in (0.0, 1000.0, e.rated_rpm):
+        piston_speed = 2 * e.stroke_m * rpm / 60
+        fmep = e.static_fmep_pa + e.dynamic_fmep_pa_per_mps * piston_speed
+        # 1e-6: FGPiston's hp constant takes 745.7 W/hp, the exact horsepower is 745.69987 (1.7e-7)
+        assert pm.friction_power_w(e, rpm) == pytest.approx(fmep * e.displacement_m3 * rpm / 120, rel=1e-6, abs=1e-9)
+    # the running engine's steady state carries the same friction
+    _, _, friction = pm._piston_terms(e, 0.0, e.rated_rpm, 1.0)
+    assert -float(friction) == pytest.approx(pm.friction_power_w(e, e.rated_rpm), rel=1e-12)

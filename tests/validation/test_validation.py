@@ -57,11 +57,11 @@ KNOWN_MISSES = {
         "where the 172N table reaches 75 % at 2,650 rpm and 122 KTAS; at the power flown the fuel flow is -2.6 %: "
         "the propeller (rpm) and the idle-propeller share of Lowry's C_D0 (speed), not c",
     ("c172", "best_glide_speed[10]"):
-        "+5.3 %: 69.5 against 66 KEAS (ratio 9.31 against 9.1). Lowry's polar itself puts the best glide at "
-        "72 KCAS (his table, as reproduced in fugalh/lowry); the generated windmilling propeller's 128 N lowers "
-        "it to 69.5. The handbook's speed and ratio together imply C_D0 0.051 at e 0.74: the handbook's glide (engine "
-        "stopped, propeller windmilling) has more parasite drag than Lowry's idle glides plus the generated "
-        "windmilling propeller",
+        "+5.1 %: 69.4 against 66 KEAS (ratio 8.57 against 9.1). Lowry's polar itself puts the best glide at "
+        "72 KCAS (his table, as reproduced in fugalh/lowry). The glides flown, with the stopped engine's friction "
+        "and pumping on the windmilling propeller (225 N), fit C_D0 0.051 as the handbook's glide implies, but e "
+        "0.66 against 0.74: the windmill's drag does not scale with q as parasite drag does, and the idling "
+        "propeller is counted twice (in Lowry's C_D0 and flown again)",
     ("aerosonde", "endurance[0]"):
         "+81.7 %: 48.6 h against 26.75 h on the book's most economical schedule (0.9 C_Lmax at 1,680 m, 20.5 "
         "to 17.0 m/s, 187 W mean shaft power); burning the 4.09 kg in 26.75 h needs 340 W (about 24 m/s) at the "

@@ -44,6 +44,7 @@ from .plan import (
     TIME_S,
     FlightPlan,
     _k,
+    _restart_engine,
     _timer,
     plan_flight,
 )
@@ -83,8 +84,7 @@ def _start_propulsion(electric: bool) -> list[Set]:
     sets = [Set(THROTTLE_CMD, _k(THROTTLE_GUESS))]
     if electric:
         return [*sets, Set("systems/battery/hold", _k(1))]
-    return [*sets, Set("fcs/mixture-cmd-norm", _k(1)), Set("propulsion/magneto_cmd", _k(3)),
-            Set("propulsion/set-running", _k(-1))]
+    return [*sets, Set("fcs/mixture-cmd-norm", _k(1)), *_restart_engine()]
 
 
 def script_events(plan: FlightPlan) -> tuple[list[Event], dict[str, float]]:

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from .. import units as u
 from ..atmosphere import density
 from ..autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, PITCH_OFF, THROTTLE_AIRSPEED, THROTTLE_OFF
+from ..jsbsim_xml.propulsion import ignition
 from ..jsbsim_xml.script import (
     Const,
     Difference,
@@ -151,9 +152,13 @@ def _reserve_reached(ac: Aircraft, reserve: float) -> EndTest:
     return EndTest("ok", Test(FUEL_LBS, "le", _k(ac.spec.mass.fuel_kg * reserve / u.POUND_MASS)), what)
 
 
+def _ignition(on: bool) -> list[Set]:
+    return [Set(name, _k(value)) for name, value in ignition(on)]
+
+
 def _restart_engine() -> list[Set]:
-    """A piston engine stopped for a glide: magnetos on and JSBSim's instant start."""
-    return [Set("propulsion/magneto_cmd", _k(3)), Set("propulsion/set-running", _k(-1))]
+    """A piston engine stopped (for a glide, or by run_ic): ignition on and JSBSim's instant start."""
+    return [*_ignition(True), Set("propulsion/set-running", _k(-1))]
 
 
 def _pitch(mode: int, prev: int, reference: Expr) -> list[Set]:
@@ -311,7 +316,7 @@ def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
                          f"{cl_v:.3f} as the attitude's feed-forward")
             sets += _throttle_fixed(_k(0))
             if not ac.electric:
-                sets.append(Set("propulsion/magneto_cmd", _k(0)))
+                sets += _ignition(False)
                 engine_off = True
             sets += [Set("ap/cl-hold-on", _k(0)), Set("ap/airspeed-cmd-fps", _k(v / u.FOOT)),
                      *_pitch(PITCH_AIRSPEED, pitch, Sum((_LEVEL_THETA, _k(gamma_est)))),
