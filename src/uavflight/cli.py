@@ -443,6 +443,22 @@ def _report_script(args: argparse.Namespace) -> int:
 # ----------------------------------------------------------------------------- parser
 
 
+def _flight_parser(sub, name: str, help_text: str, default_altitude_m: float | None, *, progress: bool,
+                   output_help: str = "write the aircraft and the segment's CSV here") -> argparse.ArgumentParser:
+    """A single-flight subcommand with the options every one of them takes: the spec, ``-o``,
+    ``--json``, ``--altitude-m`` (unless ``default_altitude_m`` is None) and ``-q`` for the long ones."""
+    p = sub.add_parser(name, help=help_text)
+    p.add_argument("spec", help="aircraft spec (YAML)")
+    if default_altitude_m is not None:
+        p.add_argument("--altitude-m", type=float, default=default_altitude_m,
+                       help=f"altitude [m] (default {default_altitude_m:g})")
+    p.add_argument("-o", "--output", help=output_help)
+    p.add_argument("--json", action="store_true", help="print the result as JSON (SI, units named)")
+    if progress:
+        p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
+    return p
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="uavflight", description=(
         "Turn a fixed-wing UAV spec (the design book's numbers) into a JSBSim aircraft, fly it, "
@@ -482,51 +498,34 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with a spec: also fly its published figures (tests/validation/data) as a report section")
     p.set_defaults(func=cmd_report)
 
-    p = sub.add_parser("trim", help="trim in steady straight flight")
-    p.add_argument("spec", help="aircraft spec (YAML)")
-    p.add_argument("--altitude-m", type=float, default=0.0, help="altitude [m] (default 0)")
+    p = _flight_parser(sub, "trim", "trim in steady straight flight", 0.0, progress=False,
+                       output_help="keep the generated aircraft under this directory")
     p.add_argument("--tas-mps", type=float, required=True, help="true airspeed [m/s]")
     p.add_argument("--gamma-deg", type=float, default=0.0, help="flight-path angle [deg] (default 0)")
-    p.add_argument("-o", "--output", help="keep the generated aircraft under this directory")
-    p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_trim)
 
-    p = sub.add_parser("climb", help="full-throttle climb at constant airspeed")
-    p.add_argument("spec", help="aircraft spec (YAML)")
-    p.add_argument("--from-altitude-m", type=float, default=0.0)
-    p.add_argument("--to-altitude-m", type=float, required=True)
+    p = _flight_parser(sub, "climb", "full-throttle climb at constant airspeed", None, progress=True,
+                       output_help="write the aircraft and climb.csv here")
+    p.add_argument("--from-altitude-m", type=float, default=0.0, help="altitude the climb starts at [m] (default 0)")
+    p.add_argument("--to-altitude-m", type=float, required=True, help="altitude the climb ends at [m]")
     p.add_argument("--tas-mps", type=float, help="true airspeed [m/s] (default 1.3 x stall speed)")
-    p.add_argument("-o", "--output", help="write the aircraft and climb.csv here")
-    p.add_argument("--json", action="store_true")
-    p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=cmd_climb)
 
-    p = sub.add_parser("cruise", help="level cruise until the fuel or battery is gone")
-    p.add_argument("spec", help="aircraft spec (YAML)")
-    p.add_argument("--altitude-m", type=float, default=1000.0)
+    p = _flight_parser(sub, "cruise", "level cruise until the fuel or battery is gone", 1000.0, progress=True)
     group = p.add_mutually_exclusive_group()
     group.add_argument("--cl", type=float, help="hold this lift coefficient (default: (L/D)max)")
     group.add_argument("--tas-mps", type=float, help="hold this true airspeed [m/s]")
     group.add_argument("--loiter", action="store_true", help="fly for endurance (max C_L^1.5/C_D)")
     p.add_argument("--reserve", type=float, default=0.0, help="fraction of fuel or energy kept (default 0)")
-    p.add_argument("-o", "--output", help="write the aircraft and the segment's CSV here")
-    p.add_argument("--json", action="store_true")
-    p.add_argument("-q", "--quiet", action="store_true")
     p.set_defaults(func=cmd_cruise)
 
-    p = sub.add_parser("glide", help="power-off glide at constant airspeed (default best glide)")
-    p.add_argument("spec", help="aircraft spec (YAML)")
-    p.add_argument("--altitude-m", type=float, default=1500.0)
-    p.add_argument("--tas-mps", type=float)
-    p.add_argument("-o", "--output")
-    p.add_argument("--json", action="store_true")
+    p = _flight_parser(sub, "glide", "power-off glide at constant airspeed (default best glide)", 1500.0,
+                       progress=False)
+    p.add_argument("--tas-mps", type=float, help="true airspeed [m/s] (default: the (L/D)max speed)")
     p.set_defaults(func=cmd_glide)
 
-    p = sub.add_parser("stall", help="the certification stall entry (idle, 0.9 kt/s), wings level, to the stall")
-    p.add_argument("spec", help="aircraft spec (YAML)")
-    p.add_argument("--altitude-m", type=float, default=1000.0)
-    p.add_argument("-o", "--output")
-    p.add_argument("--json", action="store_true")
+    p = _flight_parser(sub, "stall", "the certification stall entry (idle, 0.9 kt/s), wings level, to the stall",
+                       1000.0, progress=False)
     p.set_defaults(func=cmd_stall)
 
     p = sub.add_parser("validate", help="fly the published figures of real aircraft and compare (issue 6)")

@@ -827,7 +827,10 @@ def cruise(ac: Aircraft, altitude_m: float, cl: float | None = None, tas_mps: fl
     if cl is not None:
         figures["cl_cmd"] = cl
     if status == "ok":
-        message = f"{maneuver}: flew until the usable {'energy' if ac.electric else 'fuel'} was gone"
+        what = "energy" if ac.electric else "fuel"
+        until = f"{reserve_fraction:.0%} of the usable {what} remained" if reserve_fraction > 0 else \
+            f"the usable {what} was gone"
+        message = f"{maneuver}: flew until {until}"
     return FlightResult(maneuver, status, message, h, figures, t)
 
 

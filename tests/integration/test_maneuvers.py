@@ -193,6 +193,7 @@ def test_glide_ratio_is_lift_over_drag_with_the_windmilling_propeller(sentinel):
 def test_cruise_at_constant_cl_follows_breguet(sentinel):
     r: FlightResult = cruise(sentinel, 1000.0, reserve_fraction=0.8, dt_s=0.05)  # fly 20 % of the fuel
     assert r.ok, r.message
+    assert r.message == "cruise: flew until 80% of the usable fuel remained"
     f = r.figures
     assert f["fuel_used_kg"] == pytest.approx(0.2 * sentinel.spec.mass.fuel_kg, rel=1e-3)
     # brake SFC as flown is the spec's c within 3 % (the generator realises it, issue 3)
