@@ -3,10 +3,12 @@
 #
 # Where every number came from (full citations: tests/validation/README.md):
 #   [ARA]  Aerosonde Robotic Aircraft web site, "Trans-Atlantic Crossing" (archived 2002):
-#          3,270 km in 26 h 45 min at 1,680 m, "a gallon and a half of fuel".
+#          3,270 km in 26 h 45 min at 1,680 m, "a gallon and a half of fuel" (the burn, see [AWST]).
 #   [MK2]  Aerosonde Mk 2 specification (Aerosonde home page, quoted in T. Worthington, "Visit to
 #          Aerosonde", 1999): 13-14 kg, span 2.9 m, 26 cc avgas engine, 1 kW.
 #   [PW]   Physics World news, 14 Aug 1998: each aircraft 3 m span, 13.1 kg (the transatlantic batch).
+#   [AWST] Aviation Week & Space Technology, Sep 1998, final numbers for "Laima": landed with 1 kg of
+#          fuel remaining after burning 4 kg in the 26.75 h flight, so 5 kg were on board.
 #   [B&M]  Beard & McLain, Small Unmanned Aircraft (Princeton 2012), app. E, Aerosonde model:
 #          S = 0.55 m2, c = 0.19 m, e = 0.9, parasitic drag C_D,p = 0.0437.
 # Published inputs are used unmodified and repeated in tests/validation/data/aerosonde.yaml.
@@ -36,9 +38,9 @@ fuselage:
 drag:
   cd0: 0.0437                     # [B&M] C_D,p
 mass:                             # gross 13.1 kg [PW]
-  empty_kg: 9.0117552733          # = 13.1 - fuel; the met sensors (mass unpublished) are in here
+  empty_kg: 8.1                   # = 13.1 - fuel; the met sensors (mass unpublished) are in here
   payload_kg: 0.0                 # the crossing carried fuel instead of payload
-  fuel_kg: 4.0882447267           # 1.5 US gal [ARA] x 0.72 kg/L avgas (density: estimate)
+  fuel_kg: 5.0                    # [AWST] 4 kg burned + 1 kg left (was 4.09 kg: the 1.5 US gal [ARA], the burn)
 propulsion:
   type: piston
   max_power_w: 1000               # [MK2] 1 kW (Laima itself was a Mk 1 with a modified ~20 cc engine)

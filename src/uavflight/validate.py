@@ -278,6 +278,13 @@ def load_validation_data(path: str | Path) -> ValidationData:
             problems.append(f"{where}.conditions.stall_definition: must be one of {sorted(STALL_DEFINITIONS)} "
                             f"(minimum_speed: the certification minimum speed at <= 1 kt/s; one_g: the 1-g speed "
                             f"at C_Lmax), got {cond.get('stall_definition')!r}")
+        burned = cond.get("fuel_burned_kg")
+        if burned is not None:
+            fuel = cond.get("fuel_kg")
+            if not isinstance(burned, (int, float)) or isinstance(burned, bool) or burned <= 0 or \
+                    not isinstance(fuel, (int, float)) or burned > fuel:
+                problems.append(f"{where}.conditions.fuel_burned_kg: must be a number > 0 and at most "
+                                f"conditions.fuel_kg ({fuel!r}), got {burned!r}")
         if cond.get("isa") is False and "temperature_offset_k" in cond and \
                 not isinstance(cond["temperature_offset_k"], (int, float)):
             problems.append(f"{where}.conditions.temperature_offset_k: must be a number")
@@ -364,6 +371,7 @@ class FlightCondition:
     density_kgm3: float  # [kg/m^3]
     mass_kg: float  # [kg]
     fuel_kg: float | None  # fuel on board when the figure names it [kg]
+    fuel_burned_kg: float | None  # fuel the figure's flight burned, when it landed with some left [kg]
     airspeed_eas_mps: float | None  # the figure's airspeed as EAS (CAS = EAS below Mach 0.2) [m/s]
     airspeed_tas_mps: float | None  # a true airspeed the figure names instead [m/s]
     airspeed_text: str  # how the airspeed was read and converted
@@ -456,9 +464,11 @@ def flight_condition(figure: PublishedFigure, data: ValidationData) -> FlightCon
     if power_text:
         parts.append(power_text)
     fuel = c.get("fuel_kg")
+    burned = c.get("fuel_burned_kg")
     return FlightCondition(
         pressure_altitude_m=h, temperature_offset_k=offset, temperature_k=t, pressure_pa=p, density_kgm3=rho,
-        mass_kg=float(c["mass_kg"]), fuel_kg=None if fuel is None else float(fuel), airspeed_eas_mps=eas,
+        mass_kg=float(c["mass_kg"]), fuel_kg=None if fuel is None else float(fuel),
+        fuel_burned_kg=None if burned is None else float(burned), airspeed_eas_mps=eas,
         airspeed_tas_mps=tas, airspeed_text=speed_text, power_fraction=fraction, power_text=power_text,
         rpm=float(rm.group(1)) if rm else None, isa=isa_flag or "temperature_offset_k" not in c,
         text=", ".join(parts))
@@ -585,7 +595,7 @@ class _Validator:
         self._power: dict[tuple, _PowerPoint] = {}
         self._vmax: dict[tuple, LevelSpeed | TrimResult] = {}
         self._glides: dict[float, list[_GlidePoint]] = {}
-        self._cruise: dict[float, FlightResult] = {}
+        self._cruise: dict[tuple[float, float], FlightResult] = {}  # by altitude and reserve
         self._stall: dict[float, FlightResult] = {}
 
     def _step(self, label: str) -> None:
@@ -718,11 +728,20 @@ class _Validator:
         return self._glides[h0]
 
     def cruise_leg(self, cond: FlightCondition) -> FlightResult:
+        """The book's economical cruise at the condition's altitude until its fuel has burned: all
+        of the spec's, or the figure's ``fuel_burned_kg`` (a flight that landed with fuel left)."""
         h = cond.pressure_altitude_m
-        if h not in self._cruise:
-            self._step(f"cruise at {h:.0f} m until the fuel is gone")
-            self._cruise[h] = cruise(self.ac, h, progress=self.progress)
-        return self._cruise[h]
+        reserve = self._reserve_fraction(cond)
+        if (h, reserve) not in self._cruise:
+            self._step(f"cruise at {h:.0f} m until {self._burn_kg(cond):.2f} kg of fuel have burned")
+            self._cruise[h, reserve] = cruise(self.ac, h, reserve_fraction=reserve, progress=self.progress)
+        return self._cruise[h, reserve]
+
+    def _burn_kg(self, cond: FlightCondition) -> float:
+        return self.spec.mass.fuel_kg if cond.fuel_burned_kg is None else cond.fuel_burned_kg
+
+    def _reserve_fraction(self, cond: FlightCondition) -> float:
+        return 1.0 - self._burn_kg(cond) / self.spec.mass.fuel_kg
 
     def stall_run(self, cond: FlightCondition) -> FlightResult:
         h = cond.pressure_altitude_m
@@ -1156,6 +1175,12 @@ class _Validator:
                 f"propeller drag; " + self._glide_note(fig, cond, best, points))
         return best.ratio, book_ld, "ok", note + "."
 
+    def _burned_text(self, cond: FlightCondition) -> str:
+        fuel = self.spec.mass.fuel_kg
+        if cond.fuel_burned_kg is None:
+            return f"the {fuel:.2f} kg of usable fuel were gone"
+        return f"{cond.fuel_burned_kg:.2f} kg of the {fuel:.2f} kg on board had burned, as the flight's had"
+
     def _cruise_leg_checked(self, cond: FlightCondition) -> tuple[FlightResult | None, str]:
         r = self.cruise_leg(cond)
         if not r.ok or "endurance_s" not in r.figures:
@@ -1164,8 +1189,8 @@ class _Validator:
         capped = f.get("cl_cmd", 0.0) >= 0.9 * self.ac.aero.cl_max - 1e-6
         which = "0.9 C_Lmax, the (L/D)max C_L being beyond it" if capped else "the (L/D)max C_L"
         how = (f"cruise at {f['altitude_mean_m']:.0f} m, constant C_L {f['cl_mean']:.3f} ({which}), "
-               f"{f['tas_start_mps']:.1f} to {f['tas_end_mps']:.1f} m/s TAS, until the {self.spec.mass.fuel_kg:.2f} kg "
-               f"of usable fuel were gone: mean eta {f['propeller_efficiency']:.3f}, mean shaft power "
+               f"{f['tas_start_mps']:.1f} to {f['tas_end_mps']:.1f} m/s TAS, until {self._burned_text(cond)}: "
+               f"mean eta {f['propeller_efficiency']:.3f}, mean shaft power "
                f"{f['mean_shaft_power_w']:.0f} W, c {f['sfc_per_m'] / u.G0 / u.KILOGRAM_PER_KILOWATT_HOUR:.3f} kg/kWh")
         return r, how
 
@@ -1174,10 +1199,11 @@ class _Validator:
         b = self.book_ac
         cl = r.figures.get("cl_cmd", r.figures["cl_mean"])
         cd = float(book.drag_coefficient(cl, b.cd0, b.aspect_ratio, b.oswald_efficiency))
+        w_final = b.weight_takeoff_n - self._burn_kg(cond) * u.G0  # the fuel the flight burned
         e = float(book.endurance_propeller(b.propeller_efficiency, b.sfc_per_m, cl, cd, cond.density_kgm3,
-                                           b.wing_area_m2, b.weight_takeoff_n, b.weight_final_n))
+                                           b.wing_area_m2, b.weight_takeoff_n, w_final))
         rng = float(book.breguet_range_propeller(b.propeller_efficiency, b.sfc_per_m, cl / cd, b.weight_takeoff_n,
-                                                 b.weight_final_n))
+                                                 w_final))
         return e, rng
 
     def endurance(self, fig: PublishedFigure, cond: FlightCondition):
@@ -1187,7 +1213,7 @@ class _Validator:
         f = r.figures
         book_e, _ = self._book_cruise(r, cond)
         flow_flown = f["fuel_used_kg"] / f["endurance_s"]
-        flow_needed = self.spec.mass.fuel_kg / fig.value
+        flow_needed = self._burn_kg(cond) / fig.value
         c = self.spec.propulsion.sfc_kg_per_kwh * u.KILOGRAM_PER_KILOWATT_HOUR
         power_needed = flow_needed / c
         parts = [how, f"to burn that fuel in the published time the mean fuel flow would be "
@@ -1205,9 +1231,10 @@ class _Validator:
             parts.append(f"the flight's published mean ground speed was {gs[0].value:.1f} m/s against "
                          f"{f['tas_mean_mps']:.1f} m/s mean airspeed here")
         parts.append("likely causes, in order: the speed schedule (unpublished; the book's schedule flown here is "
-                     "the slowest, most economical one), the spec's estimated c (no Aerosonde brake SFC was "
-                     "found), and whether the published fuel was the load or the burn; block time also includes "
-                     "the climb and descent")
+                     "the slowest, most economical one) and the spec's estimated c (no Aerosonde brake SFC was "
+                     "found)" + ("" if cond.fuel_burned_kg is not None else
+                                 ", and whether the published fuel was the load or the burn")
+                     + "; block time also includes the climb and descent")
         return f["endurance_s"], book_e, "ok", "; ".join(parts) + "."
 
     def _speed_for_shaft_power(self, cond: FlightCondition, power_w: float) -> float | None:

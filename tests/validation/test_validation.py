@@ -63,10 +63,10 @@ KNOWN_MISSES = {
         "0.66 against 0.74: the windmill's drag does not scale with q as parasite drag does, and the idling "
         "propeller is counted twice (in Lowry's C_D0 and flown again)",
     ("aerosonde", "endurance[0]"):
-        "+81.7 %: 48.6 h against 26.75 h on the book's most economical schedule (0.9 C_Lmax at 1,680 m, 20.5 "
-        "to 17.0 m/s, 187 W mean shaft power); burning the 4.09 kg in 26.75 h needs 340 W (about 24 m/s) at the "
-        "spec's c, or c = 0.82 kg/kWh at the power flown: the unpublished speed schedule, the estimated c and "
-        "whether 1.5 gal was the load or the burn",
+        "+76.5 %: 47.2 h against 26.75 h to burn the flight's 4 kg of its 5 kg (Aviation Week: 1 kg left on "
+        "landing) on the book's most economical schedule (0.9 C_Lmax at 1,680 m, 20.5 to 17.1 m/s, 188 W mean "
+        "shaft power); burning 4 kg in 26.75 h needs 332 W (about 24 m/s) at the spec's c, or c = 0.79 kg/kWh "
+        "at the power flown: the unpublished speed schedule and the estimated c",
 }
 
 
@@ -133,6 +133,16 @@ def test_a_miss_says_by_how_much_and_why(validated):
         for f in validated(aircraft).missed:
             assert ("MISSED by" in f.note) or ("CONDITION NOT REACHED" in f.note), f.note
             assert any(word in f.note for word in ("C_D0", "c ", "C_Lmax", "lapse", "eta", "schedule")), f.note
+
+
+def test_a_flight_that_landed_with_fuel_left_is_flown_to_its_burn(validated):
+    """Laima burned 4 kg of its 5 kg (fuel_burned_kg): the cruise stops there, so the simulated
+    endurance agrees with the book's eq. 4.19 between take-off weight and take-off weight less
+    4 kg, within the 1.5 % the mission comparison allows endurance (the leg's averages of eta and
+    c against the spec's); flown dry it would be about a quarter longer."""
+    f = next(x for x in validated("aerosonde").figures if x.quantity == "endurance")
+    assert "until 4.00 kg of the 5.00 kg on board had burned" in f.note
+    assert f.simulated == pytest.approx(f.book, rel=0.015)
 
 
 def test_validation_section_of_a_mission_report(validated):
@@ -233,12 +243,17 @@ def test_bad_data_file_lists_every_problem(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("schema_version: 2\naircraft: c172\nfigures:\n"
                    "  - {quantity: stall_speed, value: 26.0, unit: kt, conditions: {altitude_m: 0}, as_printed: {},"
-                   " conversion: {method: direct}, source: x, verification: read, published: x}\n")
+                   " conversion: {method: direct}, source: x, verification: read, published: x}\n"
+                   "  - {quantity: endurance, value: 3600.0, unit: s, conditions: {altitude_m: 0, isa: true,"
+                   " mass_kg: 10, fuel_kg: 5, fuel_burned_kg: 6}, as_printed: {}, conversion: {method: direct},"
+                   " source: x, verification: read, published: x}\n")
     with pytest.raises(SpecError) as exc:
         load_validation_data(bad)
     text = str(exc.value)
     for problem in ("schema_version", "figures[0].unit", "conditions.isa", "conditions.mass_kg",
-                    "figures[0].conditions.stall_definition: must be one of ['minimum_speed', 'one_g']"):
+                    "figures[0].conditions.stall_definition: must be one of ['minimum_speed', 'one_g']",
+                    "figures[1].conditions.fuel_burned_kg: must be a number > 0 and at most conditions.fuel_kg (5), "
+                    "got 6"):
         assert problem in text
 
 

@@ -25,6 +25,9 @@ sources:
   - id: bbc
     citation: "BBC News, 'Transatlantic record for pilotless plane', 21 Aug 1998"
     seen_via: "stored copy"
+  - id: awst
+    citation: "Aviation Week & Space Technology, news item on the final numbers for 'Laima' (Sep 1998; it refers back to AW&ST 27 Jul 1998, p. 13)"
+    seen_via: "stored copy of an aviationweek.com archive listing (the item's text)"
   - id: flightintl
     citation: "Flight International, 'UAV breaks record with transatlantic crossing' (Aug/Sep 1998), flightglobal.com archive article 22697"
     seen_via: "stored copy (opening passage)"
@@ -65,12 +68,12 @@ published_inputs:
     source: "physicsworld (mk2: 13-14 kg; LA Times 22 Aug 1998: 29 lb)"
     verification: read
   - spec_key: mass.fuel_kg
-    value: 4.0882447267
+    value: 5.0
     unit: kg
-    published: "And all on a gallon and a half of fuel!"
-    as_printed: {value: 1.5, unit: US gal}
-    conversion: {method: fuel_density, fuel_density_kg_per_l: 0.72, note: "avgas density estimate; the page does not say whether 1.5 gal was the load or the burn (BBC: 'less than 10 litres', LA Times: 'less than two gallons'); flightintl says 'using only 6 litres (2USgal) of fuel during the 26h crossing', so it was most likely the burn: a mean 153-161 g/h"}
-    source: "ara"
+    published: "landed with 1 kg. (2.2 lb.) of fuel remaining. Fuel burn for the 26.75-hr.-long flight from Nova Scotia to Scotland was 4 kg. (8.8 lb.)"
+    as_printed: {value: 5.0, unit: kg}
+    conversion: {method: derived, note: "fuel on board at take-off = 4 kg burned + 1 kg remaining (awst). ara's 'gallon and a half' (4.09 kg at an estimated 0.72 kg/L avgas) and flightintl's 'only 6 litres (2USgal) during the 26h crossing' agree with the 4 kg burn; bbc's 'less than 10 litres' and the LA Times' 'less than two gallons' with both"}
+    source: "awst (ara, flightintl)"
     verification: read
   - spec_key: propulsion.max_power_w
     value: 1000
@@ -88,10 +91,10 @@ figures:
     published: "a flight of 3270 km in a time of 26 h 45 min"
     as_printed: {value: 26.75, unit: h}
     conversion: {method: direct}
-    conditions: {altitude_m: 1680.0, isa: false, mass_kg: 13.1, fuel_kg: 4.0882447267, power: "autopilot cruise, schedule not published", flaps_deg: 0, wind: "not published; net tailwind likely", weather: "moderate to heavy rain 14-18 h", profile: "launched from a car roof rack under manual radio control, climb, 1,680 m cruise, descent to ~150 m, manual landing"}
-    source: "ara"
+    conditions: {altitude_m: 1680.0, isa: false, mass_kg: 13.1, fuel_kg: 5.0, fuel_burned_kg: 4.0, power: "autopilot cruise, schedule not published", flaps_deg: 0, wind: "not published; net tailwind likely", weather: "moderate to heavy rain 14-18 h", profile: "launched from a car roof rack under manual radio control, climb, 1,680 m cruise, descent to ~150 m, manual landing"}
+    source: "ara (fuel: awst)"
     verification: read
-    notes: "takeoff 09:59 UTC, landing 12:44 UTC; museum and bbc agree (26 h 45 min / 26 h). Block time, including climb and descent. Airspeed flown not published: sapere gives 80 km/h (22.2 m/s, no source), masters 60 mph (26.8 m/s) cruise for a later Aerosonde; with the 34 m/s mean ground speed either implies a mean tailwind of 7-12 m/s"
+    notes: "takeoff 09:59 UTC, landing 12:44 UTC; museum and bbc agree (26 h 45 min / 26 h). Block time, including climb and descent. Not an endurance to dry tanks: the aircraft landed with 1 kg of its 5 kg left (awst), so the figure is flown as 26.75 h on the 4 kg burned. Airspeed flown not published: sapere gives 80 km/h (22.2 m/s, no source), masters 60 mph (26.8 m/s) cruise for a later Aerosonde; with the 34 m/s mean ground speed either implies a mean tailwind of 7-12 m/s"
 
   - quantity: range
     value: 3270000.0
@@ -99,7 +102,7 @@ figures:
     published: "3270 Kilometres"
     as_printed: {value: 3270, unit: km}
     conversion: {method: direct}
-    conditions: {altitude_m: 1680.0, isa: false, mass_kg: 13.1, fuel_kg: 4.0882447267, wind: "not published; net tailwind likely", weather: "real weather, see endurance", route: "way points slightly south of the great circle"}
+    conditions: {altitude_m: 1680.0, isa: false, mass_kg: 13.1, fuel_kg: 5.0, fuel_burned_kg: 4.0, wind: "not published; net tailwind likely", weather: "real weather, see endurance", route: "way points slightly south of the great circle"}
     source: "ara"
     verification: read
     notes: "ground distance, not air distance: without the winds it cannot be compared with a still-air range"
