@@ -1119,7 +1119,8 @@ class _Validator:
         parts = [f"power-off glides (engine stopped, propeller windmilling) from "
                  f"{GLIDE_ALTITUDE_ALLOWANCE_M + cond.pressure_altitude_m:.0f} m, averaged over the last half, "
                  f"EAS and glide ratio: {sweep}; at the best the windmilling propeller adds {prop_drag:.0f} N to "
-                 f"{f['drag_n']:.0f} N of airframe drag ({100 * prop_drag / (f['drag_n'] + prop_drag):.0f} %)"]
+                 f"{f['drag_n']:.0f} N of airframe drag "
+                 f"({100 * prop_drag / (f['drag_n'] + prop_drag):.0f} % of the total)"]
         pub_speed = [p for p in points if cond.airspeed_eas_mps is not None
                      and abs(p.eas_mps - cond.airspeed_eas_mps) < 0.01 * cond.airspeed_eas_mps]
         if pub_speed:

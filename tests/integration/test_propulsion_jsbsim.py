@@ -172,7 +172,7 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     for name, value in ignition(False):
         t.fdm[name] = value
     t.run(20.0)
-    assert t.fdm["propulsion/set-running"] == 0
+    assert t.fdm["propulsion/engine/set-running"] == 0  # (propulsion/set-running is write-only)
     rpm = t.fdm["propulsion/engine/engine-rpm"]
     assert rpm > 0.5 * model.piston.idle_rpm  # windmilling (the magnetos, not the rpm, keep it stopped)
     friction = pm.friction_power_w(model.piston, rpm)
@@ -186,7 +186,9 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     for name, value in ignition(True):
         t.fdm[name] = value
     t.fdm["propulsion/set-running"] = -1
-    t.run(1.0)
+    t.fdm["fcs/throttle-cmd-norm"] = 0.5
+    t.run(2.0)
+    assert t.fdm["propulsion/engine/set-running"] == 1 and t.shaft_power_w > 0  # it runs and drives
     assert t.fdm["propulsion/engine/friction-hp"] == 0.0
 
 

@@ -69,7 +69,7 @@ Vec3 = tuple[float, float, float]
 THROTTLE_DEMAND = "systems/throttle/demand-norm"
 SOFT_START = "systems/throttle/soft-start-norm"
 #: FGPiston's static friction, which the power system sets to the motoring friction while the
-#: engine is stopped with its ignition off [HP].
+#: engine is stopped with its ignition off or its fuel out [HP].
 STOPPED_FRICTION_HP = "propulsion/engine/friction-hp"
 #: The power system's record of the ignition: JSBSim's propulsion/magneto_cmd can be written but
 #: not read, so the harness writes both, through :func:`ignition` [-].
