@@ -40,8 +40,8 @@ THROTTLE_OFF, THROTTLE_AIRSPEED = 0, 1
 
 # The stall entry (ap/stall-entry-on 1, with altitude hold): the throttle closes from
 # ap/stall-entry-throttle over STALL_THROTTLE_RAMP_S, and the altitude target descends from
-# ap/stall-entry-altitude-ft along the path that, at the drag and thrust of the moment, slows the
-# aircraft at STALL_ENTRY_RATE_MPS2: sin(gamma) = ((T - D)/m + rate)/g, clipped to
+# ap/altitude-cmd-ft (the altitude held when it starts) along the path that, at the drag and
+# thrust of the moment, slows the aircraft at STALL_ENTRY_RATE_MPS2: sin(gamma) = ((T - D)/m + rate)/g, clipped to
 # [-STALL_MAX_SIN_GAMMA, 0] (idle drag alone slows faster than the rule allows).
 #: Speed reduction the stall entry aims at: 14 CFR 23.201(b) allows at most 1 kt/s, and 0.9 kt/s
 #: leaves a margin. Near the stall the aircraft falls below the commanded path, so the rate flown

@@ -1076,7 +1076,6 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
         return _failed_trim("stall", t)
     _engage(sess, t, PITCH_ALTITUDE, THROTTLE_OFF, altitude_m=altitude_m)
     sess["ap/stall-entry-throttle"] = t.throttle
-    sess["ap/stall-entry-altitude-ft"] = altitude_m / u.FOOT
     sess["fcs/throttle-cmd-norm"] = 0.0  # the entry's ramp (ap/throttle-cmd-norm) now sets the throttle
     sess["ap/stall-entry-on"] = 1
     flight = _Flight(sess, ac, "stall", sample_s, progress, allow_stall=True)

@@ -41,6 +41,7 @@ segments:
   - elevator_doublet: {{amplitude_deg: 2, duration_s: 1, hold_s: 3}}
   - throttle_step: {{to: 0.9, duration_s: 5, pitch_hold: airspeed}}
   - glide: {{to_altitude_m: 1000}}
+  - trim: {{name: stall-entry, hold_s: 2}}
   - stall: {{max_time_s: 60}}
   - trim: {{name: retrim, altitude_m: 1000, tas_mps: 45, hold_s: 2}}
   - cruise: {{name: after, time_s: 8, tas_mps: 45}}

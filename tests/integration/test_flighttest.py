@@ -241,6 +241,53 @@ checks:
     assert h["throttle"][0] > 0.1 and np.all(h["throttle"][h["time_s"] - h["time_s"][0] > 10.05] < 1e-9)
 
 
+def test_a_stall_from_a_climbing_trim_starts_its_path_where_the_aircraft_is(tmp_path):
+    """JSBSim evaluates all of an event's values before it sets any (FGScript), and the plan
+    does the same: a stall entry that read the altitude hold's command in the event that engages
+    altitude hold got the command of an earlier segment, here the first trim's 600 m, below the
+    climbing trim's end. The path now starts from the command the same event sets, the altitude
+    the aircraft has reached."""
+    script = tmp_path / "s.yaml"
+    script.write_text(f"""aircraft: {AIRCRAFT}/sentinel.yaml
+initial: {{altitude_m: 600, tas_mps: 31}}
+segments:
+  - trim: {{hold_s: 2}}
+  - trim: {{name: climbing, gamma_deg: 3, hold_s: 10}}
+  - stall: {{}}
+checks:
+  - {{quantity: deceleration_mps2, segment: stall, at_most: 0.514}}
+""")
+    run = run_script(load_script(script), tmp_path / "out")
+    climbed = run.flights["climbing"].history["altitude_m"]
+    assert climbed[-1] - climbed[0] > 10.0  # the stale command would lie that far below
+    f = run.flights["stall"]
+    assert f.ok, f.message
+    h, t = f.history["altitude_m"], f.history["time_s"] - f.history["time_s"][0]
+    # an idle entry from a climb: the climb carries it up a little (1.6 m) before the loop turns
+    # the path down; towards the stale command it was already 4.7 m down after 5 s (measured)
+    assert np.max(h) <= h[0] + 5.0
+    assert h[np.searchsorted(t, 5.0)] > h[0] - 2.0
+    assert f.figures["deceleration_mps2"] <= 1.0 * KNOT
+
+
+@pytest.mark.parametrize("before", ["", "  - glide: {to_altitude_m: 700}\n", "  - cruise: {time_s: 10}\n"])
+def test_a_stall_not_entered_from_a_trim_is_refused_with_the_remedy(tmp_path, before):
+    script = tmp_path / "s.yaml"
+    script.write_text(f"""aircraft: {AIRCRAFT}/sentinel.yaml
+initial: {{altitude_m: 800, tas_mps: 37}}
+segments:
+{before}  - stall: {{}}
+checks:
+  - {{quantity: stall_speed_mps, segment: stall, within_percent_of_book: 1}}
+""")
+    r = finish(uavflight("test", str(script)))
+    out = r.stdout + r.stderr
+    assert r.returncode == 2 and "Traceback" not in out
+    assert "a stall is entered from trimmed flight, as 14 CFR 23.201 does" in out
+    assert "put a trim before it, near 1.3 times the stall speed" in out
+    assert ("starts the flight" if not before else "follows the ") in out
+
+
 # ----------------------------------------------------------------------------- a changed number fails
 
 

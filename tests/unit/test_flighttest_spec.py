@@ -36,6 +36,7 @@ GOOD = {
         {"cruise": {"time_s": 60}},
         {"cruise": {"distance_m": 2000, "tas_mps": 36}},
         {"glide": {"to_altitude_m": 400}},
+        {"trim": {"hold_s": 2}},
         {"stall": {}},
     ],
     "checks": [
@@ -65,7 +66,7 @@ def test_a_valid_script_parses_with_its_defaults():
     assert s.name == "test"  # from the file name
     assert s.aircraft.name == "sentinel"
     assert s.sample_s == pytest.approx(0.1)
-    assert [seg.name for seg in s.segments] == ["trim", "climb", "cruise", "cruise-2", "glide", "stall"]
+    assert [seg.name for seg in s.segments] == ["trim", "climb", "cruise", "cruise-2", "glide", "trim-2", "stall"]
     trim = s.segments[0]
     assert isinstance(trim, TrimSegment) and trim.altitude_m is None and trim.hold_s == 5.0
     assert isinstance(s.segments[1], ClimbSegment) and s.segments[1].max_time_s == 1800.0
@@ -179,7 +180,7 @@ def test_the_order_of_segments_is_checked_against_the_planned_altitudes():
     raw["segments"] = [
         {"climb": {"to_altitude_m": 200}},  # the flight starts at 300 m
         {"glide": {"to_altitude_m": 400}},  # ... at 200 m, where the climb was meant to end
-        {"stall": None},
+        {"stall": None},  # a stall is entered from a trim
         {"cruise": {"time_s": 10}},  # after a stall only a trim can go on
         {"cruise": {"name": "cruise", "time_s": 10}},  # the first cruise is named 'cruise' already
     ]
@@ -187,9 +188,10 @@ def test_the_order_of_segments_is_checked_against_the_planned_altitudes():
     p = _problems(raw)
     assert _has(p, "segments[0].climb.to_altitude_m: must be above the altitude the climb starts at (300 m")
     assert _has(p, "segments[1].glide.to_altitude_m: must be below the altitude the glide starts at (200 m")
+    assert _has(p, "segments[2].stall: follows the glide 'glide': a stall is entered from trimmed flight")
     assert _has(p, "segments[3].cruise: follows the stall 'stall': after a stall only a trim can go on")
     assert _has(p, "segments[4].cruise.name: 'cruise' names segments[3] too")
-    assert len(p) == 4, p
+    assert len(p) == 5, p
 
 
 def test_check_problems_all_at_once():

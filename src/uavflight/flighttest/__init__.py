@@ -47,7 +47,9 @@ checks to make on what was flown. Every key names its unit; values are SI (angle
     ``max_time_s`` (180). The certification entry (14 CFR 23.201), as :func:`~uavflight.maneuvers.stall`
     flies it: the throttle closes over 10 s and the altitude hold flies the gentle descent that
     slows the aircraft at 0.9 kt/s, until 3 s after alpha passes the stall angle (or 3 deg past
-    it). Losing 250 m first ends it with ``stall_not_reached``. Only a ``trim`` may follow.
+    it). Losing 250 m first ends it with ``stall_not_reached``. It follows a ``trim`` (near
+    1.3 V_S: the attitude loop is proportional, so it reaches only so far in alpha from the last
+    trim), and only a ``trim`` may follow.
 ``elevator_doublet``
     ``amplitude_deg`` (elevator deflection; positive: trailing edge down first), ``duration_s``
     (both halves), ``hold_s`` (free response after it, default 5). Stick and throttle frozen at

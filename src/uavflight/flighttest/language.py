@@ -26,6 +26,10 @@ DEFAULT_RESERVE_MAX_S = 48 * u.HOUR
 ELECTRIC_SPINUP_S = 2.0
 MID_FLIGHT_SPINUP_S = 0.0
 THROTTLE_GUESS = 0.5  # trim's starting throttle (maneuvers' default)
+#: Height a stall entry typically loses before it ends: 7-42 m at 1,000 m on the bundled aircraft
+#: (maneuvers.stall). The planned altitudes after a stall assume it; the entry gives up only after
+#: losing maneuvers.STALL_HEIGHT_ALLOWANCE_M [m].
+STALL_PLANNED_LOSS_M = 50.0
 DEPARTED_ANGLE_RAD = 60.0 * u.DEGREE
 STALLED_PAST_RAD = 12.0 * u.DEGREE  # alpha this far past C_Lmax outside a stall segment: departed
 HEADING_RAD = 0.0  # every initial condition heads north; the heading hold keeps it

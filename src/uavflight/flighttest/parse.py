@@ -12,7 +12,6 @@ from typing import Any
 import yaml
 
 from ..errors import SpecError
-from ..maneuvers import STALL_HEIGHT_ALLOWANCE_M
 from ..spec import NAME_PATTERN, AircraftSpec, load_spec
 from ..validation import Checker, fmt, fmt_g
 from .language import (
@@ -25,6 +24,7 @@ from .language import (
     DT_S,
     QUANTITIES,
     SEGMENT_KINDS,
+    STALL_PLANNED_LOSS_M,
     TRIM_STATUSES,
     Check,
     ClimbSegment,
@@ -172,7 +172,7 @@ def _plan_altitudes(initial: InitialCondition, segments: Sequence[Segment]) -> l
         if isinstance(s, ClimbSegment | GlideSegment):
             end = s.to_altitude_m
         elif isinstance(s, StallSegment):
-            end = start - STALL_HEIGHT_ALLOWANCE_M
+            end = start - STALL_PLANNED_LOSS_M
         out.append(_Planned(start, end))
         h = end
     return out
@@ -192,6 +192,10 @@ def _check_sequence(c: Checker, initial: InitialCondition, segments: Sequence[Se
         if isinstance(s, GlideSegment) and s.to_altitude_m >= p.start_m:
             c.add(f"{path}.to_altitude_m", f"must be below the altitude the glide starts at ({p.start_m:g} m as "
                   f"planned), got {s.to_altitude_m:g}")
+        if isinstance(s, StallSegment) and (i == 0 or not isinstance(segments[i - 1], TrimSegment)):
+            after = f"follows the {segments[i - 1].kind} {segments[i - 1].name!r}" if i > 0 else "starts the flight"
+            c.add(path, f"{after}: a stall is entered from trimmed flight, as 14 CFR 23.201 does (the entry "
+                  "closes the throttle itself); put a trim before it, near 1.3 times the stall speed")
         if i > 0 and isinstance(segments[i - 1], StallSegment) and not isinstance(s, TrimSegment):
             c.add(path, f"follows the stall {segments[i - 1].name!r}: after a stall only a trim can go on "
                   "(it re-initialises the flight)")

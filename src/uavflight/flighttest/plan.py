@@ -330,13 +330,14 @@ def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
         elif isinstance(seg, StallSegment):
             # maneuvers.stall's entry (14 CFR 23.201): the autopilot's stall entry closes the
             # throttle from its setting now and, under altitude hold, flies the descending path of a
-            # 0.9 kt/s deceleration from the altitude held now; then STALL_RECORD_AFTER_S more once
+            # 0.9 kt/s deceleration from the altitude held (ap/altitude-cmd-ft: the one held on, or
+            # the altitude now when altitude hold engages here); then STALL_RECORD_AFTER_S more once
             # alpha passes the stall
             allow_stall = True
             sets += [Set("ap/stall-entry-throttle", Prop("systems/throttle/demand-norm")),
                      *_throttle_fixed(_k(0)), Set("ap/cl-hold-on", _k(0)),
                      *_pitch(PITCH_ALTITUDE, pitch, _LEVEL_THETA), Set(ELEVATOR_CMD, _k(0)),
-                     Set("ap/stall-entry-altitude-ft", Prop("ap/altitude-cmd-ft")), Set("ap/stall-entry-on", _k(1)),
+                     Set("ap/stall-entry-on", _k(1)),
                      Set(STALL_FLOOR_FT, Difference(Prop(H_FT), _k(STALL_HEIGHT_ALLOWANCE_M / u.FOOT))),
                      _timer(seg.max_time_s, dt)]
             pitch, throttle_mode = PITCH_ALTITUDE, THROTTLE_OFF

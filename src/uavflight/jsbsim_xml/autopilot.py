@@ -84,7 +84,7 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
         _prop("ap/gain/altitude-k", g.altitude_k), _prop("ap/gain/climb-rate-max-fps", g.climb_rate_max_fps),
         _prop("ap/gain/speed-pitch-kp", g.speed_pitch_kp), _prop("ap/gain/speed-pitch-ki", g.speed_pitch_ki),
         _prop("ap/gain/throttle-kp", g.throttle_kp), _prop("ap/gain/throttle-ki", g.throttle_ki),
-        _prop("ap/stall-entry-on", 0), _prop("ap/stall-entry-throttle", 0), _prop("ap/stall-entry-altitude-ft", 0),
+        _prop("ap/stall-entry-on", 0), _prop("ap/stall-entry-throttle", 0),
         _prop("ap/gain/stall-entry-rate-fps2", STALL_ENTRY_RATE_MPS2 / u.FOOT),
         _prop("ap/gain/stall-max-sin-gamma", STALL_MAX_SIN_GAMMA),
         _prop("ap/gain/stall-throttle-ramp-s", STALL_THROTTLE_RAMP_S),
@@ -95,7 +95,7 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
      Heading: ap/heading-hold-on 1 banks (up to 10 deg) towards ap/heading-cmd-rad.
      Stall entry: ap/stall-entry-on 1 (with altitude hold) closes the throttle from
             ap/stall-entry-throttle over ap/gain/stall-throttle-ramp-s and lowers the altitude
-            target from ap/stall-entry-altitude-ft along the path that slows the aircraft at
+            target below ap/altitude-cmd-ft along the path that slows the aircraft at
             ap/gain/stall-entry-rate-fps2 (14 CFR 23.201: at most 1 kt/s).
      Modes: ap/pitch-mode 0 off, 1 altitude hold, 2 airspeed on elevator;
             ap/throttle-mode 0 off, 1 airspeed on throttle (ap/cl-hold-on 1: airspeed for ap/cl-cmd).
@@ -155,7 +155,7 @@ def autopilot_xml(gains: AutopilotGains, wing_area_m2: float) -> str:
     </pid>
     <fcs_function name="ap/altitude-target-ft">
       <function><ifthen><gt><property>ap/stall-entry-on</property><value>0.5</value></gt>
-        <sum><property>ap/stall-entry-altitude-ft</property><property>ap/stall-path-height-ft</property></sum>
+        <sum><property>ap/altitude-cmd-ft</property><property>ap/stall-path-height-ft</property></sum>
         <property>ap/altitude-cmd-ft</property></ifthen></function>
     </fcs_function>
     <fcs_function name="ap/stall-throttle-norm">
