@@ -143,8 +143,7 @@ def cmd_run(args: argparse.Namespace) -> int:
               f"{out}/report.md, {out}/index.html")
         if validation is not None:
             print("\n" + format_results([validation]))
-            print(f"validation: {len(validation.checked) - len(validation.missed)} of {len(validation.checked)} "
-                  f"published figures with a target within it; wrote {out}/validation.json")
+            print(f"{_validation_count(validation)}; wrote {out}/validation.json")
     return EXIT_OK if result.passed and (validation is None or validation.passed) else EXIT_FAILED
 
 
@@ -155,6 +154,11 @@ def _validation_data(args: argparse.Namespace, spec):
     from .validate import find_data_file, load_validation_data
 
     return load_validation_data(find_data_file(spec))
+
+
+def _validation_count(validation) -> str:
+    return (f"validation: {len(validation.checked) - len(validation.missed)} of {len(validation.checked)} "
+            "published figures with a target within it")
 
 
 def _validated(spec, data, out: Path, written: dict, result, progress):
@@ -200,8 +204,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     validation = _validated(spec, data, out, paths, result, progress)
     print(f"wrote {paths.get('index.html', out / 'index.html')}")
     if validation is not None:
-        print(f"validation: {len(validation.checked) - len(validation.missed)} of {len(validation.checked)} "
-              f"published figures with a target within it; the missed ones are marked in the report")
+        print(f"{_validation_count(validation)}; the missed ones are marked in the report")
     return EXIT_OK if result.passed and (validation is None or validation.passed) else EXIT_FAILED
 
 

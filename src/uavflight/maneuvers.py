@@ -256,9 +256,13 @@ def _start_propulsion(sess: Session, ac: Aircraft, throttle: float) -> None:
     if ac.electric:
         return
     sess["fcs/mixture-cmd-norm"] = 1.0
-    for name, value in ignition(True):
-        sess[name] = value
+    _set_ignition(sess, True)
     sess["propulsion/set-running"] = -1
+
+
+def _set_ignition(sess: Session, on: bool) -> None:
+    for name, value in ignition(on):
+        sess[name] = value
 
 
 def _hold_energy_counters(sess: Session, hold: bool) -> None:
@@ -923,8 +927,7 @@ def glide(ac: Aircraft, altitude_m: float, tas_mps: float | None = None, duratio
         return _failed_trim("glide", t)
     sess["fcs/throttle-cmd-norm"] = 0.0
     if not ac.electric:
-        for name, value in ignition(False):
-            sess[name] = value
+        _set_ignition(sess, False)
     _engage(sess, t, PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=v)
     flight = _Flight(sess, ac, "glide", sample_s, progress)
     status, message = flight.fly(duration_s)

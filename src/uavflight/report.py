@@ -623,18 +623,15 @@ def write_report(result: MissionResult, out_dir: str | os.PathLike, figures: Map
 
 
 def write_all(result: MissionResult, out_dir: str | os.PathLike, dpi: int = FIGURE_DPI,
-              progress: Progress | None = None, validation=None) -> dict[str, Path]:
+              progress: Progress | None = None) -> dict[str, Path]:
     """Everything for ``uavflight report``: results.json, the CSV histories, the figures, report.md
-    and index.html (images embedded), and with a ``validation`` result its section in both reports
-    and validation.json. Returns the paths written, keyed by file name."""
+    and index.html (images embedded). Returns the paths written, keyed by file name;
+    :func:`add_validation` then adds a validation section."""
     out = Path(out_dir)
     written: dict[str, Path] = {"results.json": write_results_json(result, out)}
     written.update({p.name: p for p in write_histories_csv(result.flights, out)})
     figures = write_figures(result, out, dpi=dpi, progress=progress)
     written.update({f"{k}.png": v for k, v in figures.items()})
-    if validation is not None:
-        written.update(add_validation(result, out, figures, validation))
-        return written
     write_report(result, out, figures=figures)
     written["report.md"] = out / "report.md"
     written["index.html"] = out / "index.html"
@@ -649,9 +646,7 @@ def add_validation(result: MissionResult, out_dir: str | os.PathLike, figures: M
     cannot be flown leaves a complete mission report behind; ``figures`` are those already drawn.
     """
     out = Path(out_dir)
-    doc = jsonable({"passed": validation.passed, "results": [validation.to_json()]})
-    written = {"validation.json": atomic_write_text(out / "validation.json",
-                                                    json.dumps(doc, indent=2, allow_nan=False) + "\n")}
+    written = {"validation.json": _write_validation_json([validation], out)}
     write_report(result, out, figures=figures, validation=validation)
     written["report.md"] = out / "report.md"
     written["index.html"] = out / "index.html"
@@ -752,6 +747,11 @@ def validation_section(result) -> list:
             ("p", _VALIDATION_LEGEND), *_validation_body(result)]
 
 
+def _write_validation_json(results: Sequence, out: Path) -> Path:
+    doc = jsonable({"passed": all(r.passed for r in results), "results": [r.to_json() for r in results]})
+    return atomic_write_text(out / "validation.json", json.dumps(doc, indent=2, allow_nan=False) + "\n")
+
+
 def write_validation_report(results: Sequence, out_dir: str | os.PathLike) -> dict[str, Path]:
     """Write ``validation.json``, ``validation.md`` and ``validation.html`` into ``out_dir``.
 
@@ -761,11 +761,9 @@ def write_validation_report(results: Sequence, out_dir: str | os.PathLike) -> di
         The paths written, keyed by file name.
     """
     out = Path(out_dir)
-    doc = jsonable({"passed": all(r.passed for r in results), "results": [r.to_json() for r in results]})
     blocks = validation_blocks(results)
     return {
-        "validation.json": atomic_write_text(out / "validation.json", json.dumps(doc, indent=2, allow_nan=False)
-                                             + "\n"),
+        "validation.json": _write_validation_json(results, out),
         "validation.md": atomic_write_text(out / "validation.md", render_markdown(blocks)),
         "validation.html": atomic_write_text(out / "validation.html",
                                              render_html(blocks, "uavflight validation", embed_images=False)),

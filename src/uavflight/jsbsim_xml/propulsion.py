@@ -74,19 +74,6 @@ STOPPED_FRICTION_HP = "propulsion/engine/friction-hp"
 #: The power system's record of the ignition: JSBSim's propulsion/magneto_cmd can be written but
 #: not read, so the harness writes both, through :func:`ignition` [-].
 IGNITION_ON = "systems/engine/ignition-on"
-
-
-def ignition(on: bool) -> tuple[tuple[str, float], ...]:
-    """The properties, with their values, that switch a generated piston engine's ignition.
-
-    JSBSim's magnetos (both, or off) and the power system's record of them; switching on also
-    clears the stopped engine's friction at once, because a trim may run the engine's steady state
-    before any system sees the ignition on. Starting the engine (``propulsion/set-running``) is
-    the caller's.
-    """
-    if on:
-        return (("propulsion/magneto_cmd", 3.0), (IGNITION_ON, 1.0), (STOPPED_FRICTION_HP, 0.0))
-    return (("propulsion/magneto_cmd", 0.0), (IGNITION_ON, 0.0))
 SOFT_START_FRACTION = 0.2  # electric soft-start speed / rated propeller rpm [-]
 AP_THROTTLE = "ap/throttle-cmd-norm"
 FUEL_PROPERTIES = (
@@ -109,6 +96,19 @@ class PropulsionXml:
     files: dict[str, str]  # relative path under the aircraft dir -> file text
     system_files: list[str]  # names for <system file="..."/> in the aircraft file
     header_lines: list[str]  # "quantity = value  (formula/source)" for the header comment
+
+
+def ignition(on: bool) -> tuple[tuple[str, float], ...]:
+    """The properties, with their values, that switch a generated piston engine's ignition.
+
+    JSBSim's magnetos (both, or off) and the power system's record of them; switching on also
+    clears the stopped engine's friction at once, because a trim may run the engine's steady state
+    before any system sees the ignition on. Starting the engine (``propulsion/set-running``) is
+    the caller's.
+    """
+    if on:
+        return (("propulsion/magneto_cmd", 3.0), (IGNITION_ON, 1.0), (STOPPED_FRICTION_HP, 0.0))
+    return (("propulsion/magneto_cmd", 0.0), (IGNITION_ON, 0.0))
 
 
 def _g(x: float) -> str:
