@@ -18,7 +18,7 @@ from typing import Any, Literal
 import yaml
 
 from .errors import SpecError
-from .validation import Checker, fmt
+from .fields import Checker, fmt
 
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 

@@ -13,7 +13,7 @@ import yaml
 
 from ..errors import SpecError
 from ..spec import NAME_PATTERN, AircraftSpec, load_spec
-from ..validation import Checker, fmt, fmt_g
+from ..fields import Checker, fmt, fmt_g
 from .language import (
     CRITERIA,
     DEFAULT_CLIMB_MAX_S,
