@@ -31,8 +31,9 @@ from pathlib import Path
 from uavflight import propulsion
 from uavflight.autopilot import PITCH_ALTITUDE, THROTTLE_AIRSPEED
 from uavflight.fdm import Session
-from uavflight.maneuvers import CRUISE_DT_S, Aircraft, _engage, _trimmed, cruise, cruise_lift_coefficient
+from uavflight.maneuvers import CRUISE_DT_S, _engage, _trimmed, cruise, cruise_lift_coefficient
 from uavflight.mission import run_mission
+from uavflight.model import Aircraft
 from uavflight.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -91,7 +91,7 @@ def _progress(args: argparse.Namespace) -> TerminalProgress:
 
 
 def _aircraft(args: argparse.Namespace, out_dir: Path):
-    from .maneuvers import Aircraft
+    from .model import Aircraft
     from .spec import load_spec
 
     return Aircraft.generate(load_spec(args.spec), out_dir)

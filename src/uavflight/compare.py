@@ -14,24 +14,15 @@ A disagreement is data (``passed=False`` with the numbers), never an exception.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
 
 import numpy as np
 from scipy.optimize import brentq
 
 from . import book
-from .maneuvers import (
-    Aircraft,
-    Ceilings,
-    ClimbCurve,
-    FlightResult,
-    GlideSearch,
-    LevelSpeed,
-    TrimResult,
-    ceilings_from_rates,
-    peak_of_parabola,
-)
+from .figures import ceilings_from_rates, peak_of_parabola
+from .model import Aircraft
 from .predict import BookAircraft, BookPrediction, max_level_speed
+from .results import Ceilings, ClimbCurve, Comparison, FlightResult, GlideSearch, LevelSpeed, TrimResult, _rel
 from .units import G0
 
 # Tolerances on |simulated / book_as_flown - 1|, each with the physical reason it is right.
@@ -47,45 +38,6 @@ TOL_ENDURANCE = 0.015  # as range, plus the speed falling with weight at constan
 TOL_ELECTRIC_ENDURANCE = 0.01  # weight constant: only the averaging of eta and P_R remains
 TOL_SPEC = 0.05  # book with spec constants, where the generated propulsion realises the spec
 SPEC_REALISED = 0.03  # eta within 3 % of the spec: the propeller is at its design point (issue 3)
-
-
-@dataclass(frozen=True)
-class Comparison:
-    """One simulated figure beside the book."""
-
-    quantity: str
-    condition: str
-    unit: str
-    simulated: float
-    book_spec: float | None
-    book_as_flown: float | None
-    tolerance: float
-    passed: bool | None  # None: shown for information, not checked (the note says why)
-    note: str
-    spec_tolerance: float | None = None  # checked against book_spec too when set
-    #: when set, the as-flown check is |simulated - book_as_flown| <= tolerance x reference (the
-    #: error column stays relative to the book); None: |simulated / book_as_flown - 1| <= tolerance
-    tolerance_reference: float | None = None
-
-    @property
-    def error_spec(self) -> float | None:
-        return _rel(self.simulated, self.book_spec)
-
-    @property
-    def error_as_flown(self) -> float | None:
-        return _rel(self.simulated, self.book_as_flown)
-
-    def to_json(self) -> dict:
-        d = asdict(self)
-        d["error_spec"] = self.error_spec
-        d["error_as_flown"] = self.error_as_flown
-        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
-
-
-def _rel(sim: float, ref: float | None) -> float | None:
-    if ref is None or not math.isfinite(ref) or ref == 0 or not math.isfinite(sim):
-        return None
-    return sim / ref - 1.0
 
 
 def make(quantity: str, condition: str, unit: str, simulated: float, book_spec: float | None,

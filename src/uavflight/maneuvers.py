@@ -15,26 +15,35 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from . import book
 from . import units as u
-from .aero import AeroModel
-from .atmosphere import density, equivalent_airspeed
-from .autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, PITCH_OFF, THROTTLE_AIRSPEED, THROTTLE_OFF
+from .atmosphere import density
+from .autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, THROTTLE_AIRSPEED, THROTTLE_OFF
 from .fdm import DEFAULT_DT_S, STANDARD_CHANNELS, Channel, Recorder, Session
-from .geometry import Geometry
+from .figures import (
+    ceilings_from_rates,
+    cruise_figures,
+    peak_of_parabola,
+    stall_figures,
+)
 from .jsbsim_xml.propulsion import ignition
+from .model import Aircraft
 from .propulsion import build_propulsion
-from .spec import AircraftSpec
+from .results import (
+    Ceilings,
+    ClimbCurve,
+    ClimbPoint,
+    FlightResult,
+    GlideSearch,
+    LevelSpeed,
+    Progress,
+    TimeHistory,
+    TrimResult,
+)
 
 log = logging.getLogger(__name__)
-
-#: Progress callback: (what, simulated seconds done, of how many).
-Progress = Callable[[str, float, float], None]
 
 BATTERY_CHANNELS: tuple[Channel, ...] = (
     Channel("battery_energy_used_j", "systems/battery/energy-used-j"),
@@ -58,7 +67,6 @@ TRIM_DT_S = 1.0 / 120.0
 #: and the aerosonde, range and endurance changed by at most 0.005 % (tests/integration/test_timestep.py);
 #: the attitude loops stay stable, and the leg runs 12x faster.
 CRUISE_DT_S = 0.1
-CEILING_LIMIT_M = 20000.0  # the ISA on both sides is modelled to 20 km [m]
 #: A maximum level speed is accepted only from a trim within this of full throttle [-]: the
 #: search stops at 1 mm/s in speed, where the throttle is within about 1e-4 of 1.
 MAX_SPEED_THROTTLE_TOLERANCE = 2e-3
@@ -71,170 +79,6 @@ STALL_PAST_RAD = 3.0 * u.DEGREE  # ... or once alpha is this far past it [rad]
 #: The entry ends (stall not reached) this far below its start: less than the 300 m of terrain
 #: margin a session is given near the ground, so that the ground check does not fire first [m].
 STALL_HEIGHT_ALLOWANCE_M = 250.0
-#: The stall's entry rate is taken from this multiple of the minimum speed down to it, as FAA
-#: AC 25-7 measures it (1.1 V_S to V_S); 14 CFR 23.201 asks for no more than 1 kt/s [-].
-STALL_ENTRY_SPEED_RATIO = 1.1
-
-
-@dataclass(frozen=True)
-class Aircraft:
-    """A generated aircraft, ready to fly: its spec, models and where JSBSim finds it."""
-
-    spec: AircraftSpec
-    root: Path
-    aero: AeroModel
-    geometry: Geometry
-
-    @property
-    def name(self) -> str:
-        return self.spec.name
-
-    @property
-    def electric(self) -> bool:
-        return self.spec.propulsion.is_electric
-
-    @classmethod
-    def generate(cls, spec: AircraftSpec, out_dir: Path) -> Aircraft:
-        """Generate the JSBSim files for ``spec`` under ``out_dir`` and return the aircraft."""
-        from .generate import generate_aircraft
-
-        generated = generate_aircraft(spec, Path(out_dir))
-        return cls(spec=spec, root=Path(out_dir), aero=generated.aero, geometry=generated.geometry)
-
-    def stall_speed_mps(self, altitude_m: float, weight_n: float | None = None) -> float:
-        """1-g stall speed at the generated C_Lmax (eq. 3.5) [m/s]."""
-        return self.speed_for_cl_mps(self.aero.cl_max, altitude_m, weight_n)
-
-    def speed_for_max_lift_to_drag_mps(self, altitude_m: float, weight_n: float | None = None) -> float:
-        """The book's (L/D)max speed (eq. 4.14) on the generated polar [m/s], flyable or not."""
-        return self.speed_for_cl_mps(math.sqrt(self.aero.cd0 / self.aero.k_induced), altitude_m, weight_n)
-
-    def speed_for_cl_mps(self, cl: float, altitude_m: float, weight_n: float | None = None,
-                         density_kgm3: float | None = None) -> float:
-        """1-g speed at lift coefficient ``cl`` (eq. 3.5) in the ISA at ``altitude_m``, or at
-        ``density_kgm3`` when given [m/s]."""
-        w = self.geometry.gross_mass_kg * u.G0 if weight_n is None else weight_n
-        rho = density(altitude_m) if density_kgm3 is None else density_kgm3
-        return float(book.stall_speed(w, rho, self.spec.wing.area_m2, cl))
-
-
-# ------------------------------------------------------------------------------ results
-
-
-@dataclass(frozen=True)
-class TrimResult:
-    """A trimmed steady flight condition (or why there is none)."""
-
-    success: bool
-    status: str  # "ok", or "beyond_stall", "thrust_short", "pitch_untrimmable", "not_converged"
-    message: str
-    altitude_m: float
-    tas_mps: float
-    gamma_rad: float
-    alpha_rad: float = math.nan
-    theta_rad: float = math.nan
-    throttle: float = math.nan
-    elevator_rad: float = math.nan
-    weight_n: float = math.nan
-    mass_kg: float = math.nan
-    qbar_pa: float = math.nan
-    density_kgm3: float = math.nan
-    lift_n: float = math.nan
-    drag_n: float = math.nan
-    thrust_n: float = math.nan
-    shaft_power_w: float = math.nan
-    propeller_efficiency: float = math.nan
-    advance_ratio: float = math.nan
-    propeller_rpm: float = math.nan
-    cl_aero: float = math.nan  # aerodynamic lift / (q S)
-    cl_weight: float = math.nan  # W cos(gamma) / (q S): what the book takes as C_L
-    cl_table: float = math.nan  # the generated lift curve at the trimmed alpha
-    cd_aero: float = math.nan
-    gravity_mps2: float = math.nan  # JSBSim's effective gravity at this point
-
-    @property
-    def rate_of_climb_mps(self) -> float:
-        return self.tas_mps * math.sin(self.gamma_rad)
-
-
-@dataclass(frozen=True)
-class ClimbPoint:
-    """Steady full-throttle climb at one altitude and airspeed: the largest trimmable path angle."""
-
-    status: str
-    message: str
-    altitude_m: float
-    tas_mps: float
-    rate_of_climb_mps: float
-    trim: TrimResult | None
-
-
-@dataclass(frozen=True)
-class ClimbCurve:
-    """Rate of climb against airspeed at one altitude, its maximum and the best-climb speed."""
-
-    status: str
-    message: str
-    altitude_m: float
-    points: tuple[ClimbPoint, ...]
-    max_rate_of_climb_mps: float
-    best_climb_tas_mps: float
-    best_point: ClimbPoint | None
-
-
-@dataclass(frozen=True)
-class Ceilings:
-    """Service and absolute ceilings from the simulated maximum climb rate against altitude."""
-
-    status: str
-    message: str
-    altitudes_m: tuple[float, ...]
-    max_rates_of_climb_mps: tuple[float, ...]
-    service_ceiling_m: float | None
-    absolute_ceiling_m: float | None
-    #: ceilings ("service", "absolute") that lie above the 20 km the atmosphere is modelled to
-    above_model_top: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class LevelSpeed:
-    status: str
-    message: str
-    altitude_m: float
-    max_level_speed_mps: float
-    trim: TrimResult | None
-
-
-@dataclass(frozen=True)
-class TimeHistory:
-    """Samples of a run: SI arrays keyed by channel name (``time_s``, ``altitude_m``, ...)."""
-
-    channels: dict[str, np.ndarray] = field(compare=False)
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.channels[name]
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.channels
-
-    def __len__(self) -> int:
-        return len(self.channels.get("time_s", ()))
-
-
-@dataclass(frozen=True)
-class FlightResult:
-    """A flown segment (climb, cruise, loiter, glide, stall): outcome, figures and history."""
-
-    maneuver: str
-    status: str  # "ok", "trim_failed", "departed", "ground", "diverged", "time_limit"
-    message: str
-    history: TimeHistory
-    figures: dict[str, float] = field(compare=False)
-    trim: TrimResult | None = None
-
-    @property
-    def ok(self) -> bool:
-        return self.status == "ok"
 
 
 # ------------------------------------------------------------------------------ sessions
@@ -526,55 +370,6 @@ def ceilings(ac: Aircraft, altitudes_m: list[float]) -> Ceilings:
     return ceilings_from_rates(altitudes_m, [climb_curve(ac, h).max_rate_of_climb_mps for h in altitudes_m])
 
 
-def ceilings_from_rates(altitudes_m: list[float], max_rates_mps: list[float],
-                        service_climb_mps: float = 100 * u.FOOT_PER_MINUTE) -> Ceilings:
-    """Ceilings by interpolating the maximum climb rate against altitude.
-
-    The maximum climb rate falls almost linearly with altitude; a ceiling above the highest
-    altitude flown is extrapolated linearly from the two highest points (said in the message).
-    """
-    rocs = np.asarray(max_rates_mps, dtype=float)
-    h = np.asarray(altitudes_m, dtype=float)
-    extrapolated: list[str] = []
-    beyond: list[str] = []
-    under: list[str] = []
-
-    def cross(target: float, name: str) -> float | None:
-        below = np.nonzero(rocs <= target)[0]
-        if below.size and below[0] > 0:
-            j = below[0]
-            return float(np.interp(target, [rocs[j], rocs[j - 1]], [h[j], h[j - 1]]))
-        if below.size and below[0] == 0:
-            under.append(name)
-            return None
-        if below.size == 0 and len(h) >= 2:
-            slope = (rocs[-1] - rocs[-2]) / (h[-1] - h[-2])
-            if slope < 0:
-                value = float(h[-1] + (target - rocs[-1]) / slope)
-                if value > CEILING_LIMIT_M:
-                    beyond.append(name)
-                    return None
-                extrapolated.append(name)
-                return value
-            beyond.append(name)
-        return None
-
-    service = cross(service_climb_mps, "service")
-    absolute = cross(0.0, "absolute")
-    message = "maximum climb rate against altitude, interpolated"
-    if extrapolated:
-        message += f"; {' and '.join(extrapolated)} ceiling extrapolated above {h[-1]:.0f} m"
-    if under:
-        message += (f"; {' and '.join(under)} ceiling below {h[0]:.0f} m, the lowest altitude flown "
-                    "(none given)")
-    if not len(h):
-        message = "no climb curve was flown"
-    if beyond:
-        message += (f"; {' and '.join(beyond)} ceiling above {CEILING_LIMIT_M:.0f} m, the top of the modelled "
-                    "atmosphere (none given)")
-    return Ceilings("ok", message, tuple(h.tolist()), tuple(rocs.tolist()), service, absolute, tuple(beyond))
-
-
 def max_level_speed(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S,
                     upper_guess_mps: float | None = None, session: Session | None = None) -> LevelSpeed:
     """The highest true airspeed at which level trim needs no more than full throttle.
@@ -838,54 +633,6 @@ def cruise(ac: Aircraft, altitude_m: float, cl: float | None = None, tas_mps: fl
     return FlightResult(maneuver, status, message, h, figures, t)
 
 
-def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
-    """Range, endurance and the as-flown averages the Breguet check needs, from a history.
-
-    eta = int(T V) / int(P_e); c = fuel weight / int(P_e) (eq. 4.7 integrated); L/D weighted by
-    d(ln W), the weighting under which eq. 4.12 with a constant L/D reproduces the integral.
-    """
-    t = h["time_s"] - h["time_s"][0]
-    v = h["tas_mps"]
-    air_distance = float(np.trapezoid(v * np.cos(h["gamma_rad"]), t))
-    thrust_power = float(np.trapezoid(h["thrust_n"] * v, t))
-    shaft_energy = float(np.trapezoid(h["shaft_power_w"], t))
-    w = h["weight_n"]
-    lift_to_drag = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
-    fig = {
-        "range_m": air_distance,
-        "ground_distance_m": float(h["distance_m"][-1] - h["distance_m"][0]),
-        "endurance_s": float(t[-1]),
-        "propeller_efficiency": thrust_power / shaft_energy if shaft_energy > 0 else math.nan,
-        "mean_shaft_power_w": shaft_energy / t[-1] if t[-1] > 0 else math.nan,
-        "shaft_energy_j": shaft_energy,
-        "weight_start_n": float(w[0]),
-        "weight_end_n": float(w[-1]),
-        "altitude_mean_m": float(np.mean(h["altitude_m"])),
-        "altitude_max_dev_m": float(np.max(np.abs(h["altitude_m"] - h["altitude_m"][0]))),
-        "tas_start_mps": float(v[0]),
-        "tas_end_mps": float(v[-1]),
-        "tas_mean_mps": air_distance / t[-1] if t[-1] > 0 else math.nan,
-        "density_kgm3": float(np.mean(h["density_kgm3"])),
-        "cl_mean": float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
-        "advance_ratio_mean": float(np.mean(h["advance_ratio"])),
-    }
-    if ac.electric:
-        fig["energy_used_j"] = float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0])
-        fig["battery_energy_j"] = float(np.trapezoid(h["battery_power_w"], t))
-        fig["lift_to_drag"] = float(np.trapezoid(lift_to_drag, t) / t[-1])
-        fig["mean_drag_power_w"] = float(np.trapezoid(h["drag_n"] * v, t) / t[-1])
-    else:
-        fuel_used = float(h["fuel_kg"][0] - h["fuel_kg"][-1])
-        fig["fuel_used_kg"] = fuel_used
-        fig["sfc_per_m"] = fuel_used * u.G0 / shaft_energy if shaft_energy > 0 else math.nan
-        ln_w = np.log(w)
-        d_ln_w = -np.diff(ln_w)
-        mid = 0.5 * (lift_to_drag[1:] + lift_to_drag[:-1])
-        fig["lift_to_drag"] = float(np.sum(mid * d_ln_w) / np.sum(d_ln_w)) if np.sum(d_ln_w) > 0 \
-            else float(np.mean(lift_to_drag))
-    return fig
-
-
 def cruise_lift_coefficient(ac: Aircraft) -> float:
     """The book's range C_L, (L/D)max at C_Di = C_D0 (eq. 4.14), or 0.9 C_Lmax when that is beyond it."""
     return min(math.sqrt(ac.aero.cd0 / ac.aero.k_induced), 0.9 * ac.aero.cl_max)
@@ -953,32 +700,6 @@ def glide(ac: Aircraft, altitude_m: float, tas_mps: float | None = None, duratio
     return FlightResult("glide", status, message, h, figures, t)
 
 
-@dataclass(frozen=True)
-class GlideSearch:
-    """Power-off glides across airspeeds and the best glide ratio among them."""
-
-    status: str
-    message: str
-    altitude_m: float
-    glides: tuple[FlightResult, ...]
-    best_glide_ratio: float
-    best_glide_tas_mps: float
-
-
-def peak_of_parabola(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """(x, y) at the top of the parabola through the largest sample and its neighbours; the
-    sample itself when it lies at an end of the range."""
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    i = int(np.argmax(y))
-    if i == 0 or i == len(x) - 1:
-        return float(x[i]), float(y[i])
-    a, b, c = np.polyfit(x[i - 1:i + 2], y[i - 1:i + 2], 2)
-    if a >= 0:
-        return float(x[i]), float(y[i])
-    xv = -b / (2 * a)
-    return float(xv), float(np.polyval([a, b, c], xv))
-
-
 def best_glide(ac: Aircraft, altitude_m: float, speed_factors: tuple[float, ...] = (0.8, 0.9, 1.0, 1.1, 1.2),
                duration_s: float = 120.0, progress: Progress | None = None) -> GlideSearch:
     """Glides at ``speed_factors`` x the book's (L/D)max speed (1.2 V_stall when that is slower),
@@ -996,63 +717,6 @@ def best_glide(ac: Aircraft, altitude_m: float, speed_factors: tuple[float, ...]
     v_best, ratio_best = peak_of_parabola(np.array([g.figures["tas_mps"] for g in ok]),
                                           np.array([g.figures["glide_ratio"] for g in ok]))
     return GlideSearch("ok", f"best of {len(ok)} power-off glides", altitude_m, glides, ratio_best, v_best)
-
-
-def _entry_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray) -> float:
-    """Mean deceleration from 1.1 x the last (minimum) speed down to it [m/s^2]; NaN if the run
-    started below 1.1 x that speed."""
-    v_s = float(eas_mps[-1])
-    above = np.nonzero(eas_mps >= STALL_ENTRY_SPEED_RATIO * v_s)[0]
-    if len(above) == 0 or above[-1] == len(eas_mps) - 1:
-        return math.nan
-    i = int(above[-1])  # the last sample above 1.1 V_S; interpolate the crossing after it
-    v0, v1 = float(eas_mps[i]), float(eas_mps[i + 1])
-    t_cross = float(time_s[i] + (time_s[i + 1] - time_s[i]) * (v0 - STALL_ENTRY_SPEED_RATIO * v_s) / (v0 - v1))
-    span = float(time_s[-1]) - t_cross
-    return (STALL_ENTRY_SPEED_RATIO - 1.0) * v_s / span if span > 0 else math.nan
-
-
-def _peak_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray, window_s: float = 1.0) -> float:
-    """Largest speed reduction rate over any ``window_s`` of the record [m/s^2]; NaN if shorter."""
-    j = np.searchsorted(time_s, time_s + window_s)
-    ok = j < len(time_s)
-    if not np.any(ok):
-        return math.nan
-    return float(np.max((eas_mps[ok] - eas_mps[j[ok]]) / (time_s[j[ok]] - time_s[ok])))
-
-
-def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
-    """A stall run's figures from its history [SI] (empty for fewer than three samples).
-
-    C_Lmax is the largest aerodynamic lift coefficient reached, ``stall_speed_mps`` the 1-g speed
-    at that C_L and the weight at the time (eq. 3.5, the book's definition). ``minimum_eas_mps``
-    is the certification one (14 CFR 23.49 with the 23.201 procedure): the minimum speed up to the
-    stall (the C_L peak: the mush after it is not the stall), as EAS so that the sinking does not
-    bias it through density; ``deceleration_mps2`` is the entry rate flown from 1.1 times that
-    speed down to it, as FAA AC 25-7 measures it, and ``peak_deceleration_mps2`` the largest over
-    any 1 s of the entry.
-    """
-    if len(h) <= 2:
-        return {}
-    cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
-    j = int(np.argmax(cl))
-    eas = equivalent_airspeed(h["tas_mps"], h["density_kgm3"])
-    k = int(np.argmin(eas[: j + 1]))
-    return {
-        "cl_max": float(cl[j]),
-        "alpha_at_cl_max_rad": float(h["alpha_rad"][j]),
-        "stall_speed_mps": float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
-                                                  cl[j])),
-        "tas_at_cl_max_mps": float(h["tas_mps"][j]),
-        "weight_n": float(h["weight_n"][j]),
-        "density_kgm3": float(h["density_kgm3"][j]),
-        "load_factor_at_cl_max": float(h["lift_n"][j] / h["weight_n"][j]),
-        "minimum_tas_mps": float(h["tas_mps"][k]),
-        "minimum_eas_mps": float(eas[k]),
-        "density_at_minimum_kgm3": float(h["density_kgm3"][k]),
-        "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-        "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-    }
 
 
 def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s: float = 0.05,
@@ -1115,19 +779,8 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
 
 
 __all__ = [
-    "PITCH_OFF",
-    "Aircraft",
-    "Ceilings",
-    "ClimbCurve",
-    "ClimbPoint",
-    "FlightResult",
-    "GlideSearch",
-    "LevelSpeed",
-    "TimeHistory",
-    "TrimResult",
     "best_glide",
     "ceilings",
-    "ceilings_from_rates",
     "climb",
     "climb_curve",
     "cruise",
@@ -1138,7 +791,6 @@ __all__ = [
     "max_level_speed",
     "open_session",
     "stall",
-    "stall_figures",
     "steady_climb",
     "trim",
     "trimmed_session",

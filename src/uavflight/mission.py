@@ -9,25 +9,16 @@ loiter, a power-off glide and a stall, then sets every figure beside the book.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from . import compare as cmp
-from .aero import AeroModel
 from .fdm import JSBSIM_VERSION
+from .figures import ceilings_from_rates
 from .maneuvers import (
-    Aircraft,
-    Ceilings,
-    ClimbCurve,
-    FlightResult,
-    LevelSpeed,
-    Progress,
-    TimeHistory,
-    TrimResult,
     best_glide,
-    ceilings_from_rates,
     climb,
     climb_curve,
     cruise,
@@ -38,7 +29,9 @@ from .maneuvers import (
     stall,
     trim,
 )
+from .model import Aircraft
 from .predict import BookPrediction, book_aircraft_from_spec, predict
+from .results import ClimbCurve, Comparison, FlightResult, MissionResult, Progress, TimeHistory
 from .spec import AircraftSpec
 
 #: Highest altitude the climb curves are flown at: electric aircraft, which lose no power with
@@ -55,47 +48,6 @@ class MissionPlan:
     stall_altitude_m: float = 1000.0
     climb_altitudes_m: tuple[float, ...] | None = None  # None: sea level, half and near the ceiling
     reserve_fraction: float = 0.0
-
-
-@dataclass(frozen=True)
-class MissionResult:
-    """Everything the main job flew and how it compares with the book."""
-
-    spec: AircraftSpec
-    aircraft_dir: Path
-    prediction: BookPrediction
-    trims: tuple[TrimResult, ...]
-    climb_curves: tuple[ClimbCurve, ...]
-    ceilings: Ceilings
-    level_speed: LevelSpeed
-    flights: dict[str, FlightResult] = field(compare=False)
-    comparisons: tuple[cmp.Comparison, ...] = ()
-    aero: AeroModel | None = None
-
-    @property
-    def passed(self) -> bool:
-        """True when no checked comparison failed (informational rows have ``passed`` None)."""
-        return all(c.passed is not False for c in self.comparisons)
-
-    def to_json(self) -> dict:
-        return {
-            "aircraft": self.spec.name,
-            "description": self.spec.description,
-            "jsbsim_version": JSBSIM_VERSION,
-            "aircraft_xml": str(self.aircraft_dir / self.spec.name / f"{self.spec.name}.xml"),
-            "passed": self.passed,
-            "comparisons": [c.to_json() for c in self.comparisons],
-            "book": self.prediction.to_json(),
-            "trims": [_trim_json(t) for t in self.trims],
-            "flights": {k: {"status": f.status, "message": f.message, "figures": f.figures}
-                        for k, f in self.flights.items()},
-        }
-
-
-def _trim_json(t: TrimResult) -> dict:
-    from dataclasses import asdict
-
-    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in asdict(t).items()}
 
 
 def _climb_curves(ac: Aircraft, prediction: BookPrediction) -> list[ClimbCurve]:
@@ -164,7 +116,7 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
                         else glide(ac, plan.glide_altitude_m))
     flights["stall"] = stall(ac, plan.stall_altitude_m, progress=progress)
 
-    comparisons: list[cmp.Comparison] = []
+    comparisons: list[Comparison] = []
     comparisons += cmp.compare_stall(ac, book_ac, flights["stall"])
     for curve in curves:
         comparisons += cmp.compare_climb_curve(ac, book_ac, curve, predict(book_ac, curve.altitude_m))
@@ -177,7 +129,7 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
     comparisons += cmp.compare_glide(ac, book_ac, flights["glide"])
     comparisons += cmp.compare_best_glide(book_ac, glides)
     return MissionResult(spec, out_dir / "aircraft", prediction, trims, tuple(curves), ceil, vmax,
-                         flights, tuple(comparisons), ac.aero)
+                         flights, tuple(comparisons), ac.aero, JSBSIM_VERSION)
 
 
-__all__ = ["MissionPlan", "MissionResult", "run_mission"]
+__all__ = ["MissionPlan", "run_mission"]

@@ -24,8 +24,8 @@ from matplotlib.figure import Figure
 
 from . import book
 from .aero import AeroModel
-from .maneuvers import Ceilings, ClimbCurve, FlightResult, LevelSpeed, TrimResult
 from .predict import SERVICE_CEILING_CLIMB_MPS, BookAircraft, BookPrediction, max_rate_of_climb, predict
+from .results import Ceilings, ClimbCurve, FlightResult, LevelSpeed, TrimResult
 from .units import DEGREE, FOOT_PER_MINUTE, HOUR, STATUTE_MILE, sfc_kg_per_kwh_from_per_m
 
 KW = 1e-3  # W -> kW for the power axes

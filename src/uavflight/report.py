@@ -30,10 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .compare import Comparison
-from .maneuvers import FlightResult, Progress
-from .mission import MissionResult
 from .predict import BookPrediction
+from .results import Comparison, FlightResult, MissionResult, Progress
 from .spec import NAME_PATTERN
 from .units import HOUR, WATT_HOUR
 

@@ -27,7 +27,7 @@ best_rate_of_climb_speed
 service_ceiling
     Climb curves at sea level, half the published ceiling, the published ceiling and upwards in
     1,000 m steps until the maximum climb rate is below 100 ft/min; the ceiling is interpolated
-    (:func:`~uavflight.maneuvers.ceilings_from_rates`).
+    (:func:`~uavflight.figures.ceilings_from_rates`).
 max_level_speed
     The highest level-trim speed at full throttle (:func:`~uavflight.maneuvers.max_level_speed`).
 cruise_true_airspeed, cruise_fuel_flow
@@ -72,14 +72,8 @@ from . import units as u
 from .atmosphere import R_AIR, RHO0, equivalent_airspeed, isa
 from .errors import SpecError, UavflightError
 from .fdm import JSBSIM_VERSION, Session
+from .figures import ceilings_from_rates
 from .maneuvers import (
-    Aircraft,
-    ClimbCurve,
-    FlightResult,
-    LevelSpeed,
-    Progress,
-    TrimResult,
-    ceilings_from_rates,
     climb_curve,
     cruise,
     glide,
@@ -89,8 +83,10 @@ from .maneuvers import (
     steady_climb,
     trimmed_session,
 )
+from .model import Aircraft
 from .predict import SERVICE_CEILING_CLIMB_MPS, BookAircraft, book_aircraft_from_spec, predict
 from .propulsion import operating_point
+from .results import ClimbCurve, FlightResult, LevelSpeed, Progress, TrimResult
 from .spec import AircraftSpec, load_spec
 
 log = logging.getLogger(__name__)

@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 from uavflight.flighttest import load_script, run_script
-from uavflight.maneuvers import Aircraft, stall
+from uavflight.maneuvers import stall
+from uavflight.model import Aircraft
 from uavflight.spec import load_spec
 from uavflight.units import KNOT
 

@@ -13,8 +13,6 @@ import pytest
 from uavflight import book
 from uavflight.fdm import DEFAULT_DT_S
 from uavflight.maneuvers import (
-    Aircraft,
-    FlightResult,
     _open,
     _trimmed,
     climb,
@@ -25,7 +23,9 @@ from uavflight.maneuvers import (
     steady_climb,
     trim,
 )
+from uavflight.model import Aircraft
 from uavflight.propulsion import build_propulsion
+from uavflight.results import FlightResult
 from uavflight.spec import load_spec
 from uavflight.units import G0, KILOGRAM_PER_KILOWATT_HOUR, KNOT
 

@@ -4,7 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from uavflight.maneuvers import CRUISE_DT_S, Aircraft, cruise
+from uavflight.maneuvers import CRUISE_DT_S, cruise
+from uavflight.model import Aircraft
 from uavflight.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]

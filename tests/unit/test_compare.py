@@ -5,8 +5,8 @@ import math
 import pytest
 
 from uavflight.compare import compare_ceilings, compare_climb_curve, make
-from uavflight.maneuvers import Ceilings, ClimbCurve
 from uavflight.predict import BookAircraft, predict
+from uavflight.results import Ceilings, ClimbCurve
 from uavflight.units import sfc_per_m_from_kg_per_kwh
 
 G0 = 9.80665

@@ -33,7 +33,7 @@ from uavflight.jsbsim_xml.script import (
     number,
     runscript_xml,
 )
-from uavflight.maneuvers import TrimResult
+from uavflight.results import TrimResult
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -20,18 +20,19 @@ from scipy.optimize import brentq
 from uavflight import book, plots
 from uavflight.aero import AeroModel, build_aero_model
 from uavflight.atmosphere import density
-from uavflight.compare import Comparison, failed_run, make
-from uavflight.maneuvers import (
+from uavflight.compare import failed_run, make
+from uavflight.figures import ceilings_from_rates
+from uavflight.predict import BookAircraft, book_aircraft_from_spec, predict
+from uavflight.results import (
     ClimbCurve,
     ClimbPoint,
+    Comparison,
     FlightResult,
     LevelSpeed,
+    MissionResult,
     TimeHistory,
     TrimResult,
-    ceilings_from_rates,
 )
-from uavflight.mission import MissionResult
-from uavflight.predict import BookAircraft, book_aircraft_from_spec, predict
 from uavflight.spec import AircraftSpec, load_spec
 from uavflight.units import DEGREE, G0
 

@@ -18,7 +18,7 @@ import pytest
 from test_plots import synthetic_mission
 
 from uavflight import plots, report
-from uavflight.maneuvers import FlightResult, TimeHistory
+from uavflight.results import FlightResult, TimeHistory
 
 LOW_DPI = 30  # the figures' content is checked in test_plots; here only that they are written
 UNIT_SUFFIXES = ("_s", "_m", "_mps", "_rad", "_radps", "_pa", "_kgm3", "_n", "_kg", "_w", "_rpm", "_kgps", "_j",

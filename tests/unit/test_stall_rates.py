@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from uavflight.maneuvers import STALL_ENTRY_SPEED_RATIO, _entry_rate_mps2, _peak_rate_mps2
+from uavflight.figures import STALL_ENTRY_SPEED_RATIO, _entry_rate_mps2, _peak_rate_mps2
 
 
 def test_entry_rate_of_a_steady_deceleration_is_that_rate():

@@ -277,7 +277,8 @@ def test_cli_bad_input_is_status_2(capsys):
 def test_a_stall_entered_faster_than_the_rule_is_a_condition_not_reached(c172_data, tmp_path):
     """14 CFR 23.201 allows at most 1 kt/s: a stall whose entry peaks above it is not the
     handbook's condition, whatever its speed (the stall run is replaced by hand-set figures)."""
-    from uavflight.maneuvers import Aircraft, FlightResult, TimeHistory
+    from uavflight.model import Aircraft
+    from uavflight.results import FlightResult, TimeHistory
     from uavflight.validate import _Validator
 
     ac = Aircraft.generate(load_spec(AIRCRAFT_DIR / "c172.yaml"), tmp_path)

@@ -12,17 +12,11 @@ import numpy as np
 from .. import book
 from .. import compare as cmp
 from ..errors import SimulationError
-from ..maneuvers import (
-    Aircraft,
-    ClimbCurve,
-    FlightResult,
-    ceilings_from_rates,
-    climb_curve,
-    max_level_speed,
-    steady_climb,
-    trim,
-)
+from ..figures import ceilings_from_rates
+from ..maneuvers import climb_curve, max_level_speed, steady_climb, trim
+from ..model import Aircraft
 from ..predict import BookAircraft, book_aircraft_from_spec, predict
+from ..results import ClimbCurve, FlightResult
 from .language import QUANTITIES, Check, Criterion, FlightTestScript, Quantity
 
 

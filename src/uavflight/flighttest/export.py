@@ -24,10 +24,8 @@ from ..jsbsim_xml.script import (
     initialization_xml,
     runscript_xml,
 )
-from ..maneuvers import (
-    TEST_LATITUDE_RAD,
-    Aircraft,
-)
+from ..maneuvers import TEST_LATITUDE_RAD
+from ..model import Aircraft
 from .fly import _recorded_channels
 from .language import DT_S, ELECTRIC_SPINUP_S, HEADING_RAD, TERRAIN_MARGIN_M, THROTTLE_GUESS, FlightTestScript
 from .plan import (

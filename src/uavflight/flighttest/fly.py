@@ -9,23 +9,16 @@ import numpy as np
 
 from .. import units as u
 from ..fdm import STANDARD_CHANNELS, Recorder, Session
+from ..figures import cruise_figures, stall_figures
 from ..jsbsim_xml.script import (
     Const,
     Test,
     apply_sets,
     evaluate,
 )
-from ..maneuvers import (
-    BATTERY_CHANNELS,
-    FUEL_CHANNELS,
-    Aircraft,
-    FlightResult,
-    TimeHistory,
-    TrimResult,
-    cruise_figures,
-    stall_figures,
-    trimmed_session,
-)
+from ..maneuvers import BATTERY_CHANNELS, FUEL_CHANNELS, trimmed_session
+from ..model import Aircraft
+from ..results import FlightResult, TimeHistory, TrimResult
 from .language import (
     DEPARTED_ANGLE_RAD,
     DT_S,
@@ -197,7 +190,7 @@ class _PlanFlight:
 def fly_plan(plan: FlightPlan, ac: Aircraft) -> tuple[TrimResult, dict[str, FlightResult]]:
     """Fly ``plan`` in one JSBSim session: the initial trim, then every segment in order.
 
-    Returns the initial trim and one :class:`~uavflight.maneuvers.FlightResult` per segment, by
+    Returns the initial trim and one :class:`~uavflight.results.FlightResult` per segment, by
     name; a segment after one that did not end "ok" (or after a failed trim) is "not_flown".
     """
     return _PlanFlight(plan, ac).fly()

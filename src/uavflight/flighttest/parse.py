@@ -12,8 +12,8 @@ from typing import Any
 import yaml
 
 from ..errors import SpecError
-from ..spec import NAME_PATTERN, AircraftSpec, load_spec
 from ..fields import Checker, fmt, fmt_g
+from ..spec import NAME_PATTERN, AircraftSpec, load_spec
 from .language import (
     CRITERIA,
     DEFAULT_CLIMB_MAX_S,

@@ -22,12 +22,12 @@ from ..maneuvers import (
     STALL_HEIGHT_ALLOWANCE_M,
     STALL_PAST_RAD,
     STALL_RECORD_AFTER_S,
-    Aircraft,
     cruise_lift_coefficient,
     loiter_lift_coefficient,
     steady_climb,
     trim,
 )
+from ..model import Aircraft
 from .language import (
     DEFAULT_RESERVE_MAX_S,
     DT_S,

@@ -12,11 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import UavflightError
-from ..maneuvers import (
-    Aircraft,
-    FlightResult,
-    TrimResult,
-)
+from ..model import Aircraft
+from ..results import FlightResult, TrimResult
 from .checks import CheckResult, evaluate_checks
 from .fly import fly_plan
 from .language import FlightTestScript

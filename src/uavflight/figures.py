@@ -1,0 +1,191 @@
+"""The figures taken from what was flown: pure functions of time histories and climb rates.
+
+No simulator here: a maneuver's history (:class:`~uavflight.results.TimeHistory`) goes in, SI
+figures come out, so the flight-test executor, the maneuvers and a report that re-reads a
+stored history all compute them the same way.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import book
+from . import units as u
+from .atmosphere import equivalent_airspeed
+from .model import Aircraft
+from .results import Ceilings, TimeHistory
+
+CEILING_LIMIT_M = 20000.0  # the ISA on both sides is modelled to 20 km [m]
+#: The stall's entry rate is taken from this multiple of the minimum speed down to it, as FAA
+#: AC 25-7 measures it (1.1 V_S to V_S); 14 CFR 23.201 asks for no more than 1 kt/s [-].
+STALL_ENTRY_SPEED_RATIO = 1.1
+
+
+def peak_of_parabola(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """(x, y) at the top of the parabola through the largest sample and its neighbours; the
+    sample itself when it lies at an end of the range."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    i = int(np.argmax(y))
+    if i == 0 or i == len(x) - 1:
+        return float(x[i]), float(y[i])
+    a, b, c = np.polyfit(x[i - 1:i + 2], y[i - 1:i + 2], 2)
+    if a >= 0:
+        return float(x[i]), float(y[i])
+    xv = -b / (2 * a)
+    return float(xv), float(np.polyval([a, b, c], xv))
+
+
+def ceilings_from_rates(altitudes_m: list[float], max_rates_mps: list[float],
+                        service_climb_mps: float = 100 * u.FOOT_PER_MINUTE) -> Ceilings:
+    """Ceilings by interpolating the maximum climb rate against altitude.
+
+    The maximum climb rate falls almost linearly with altitude; a ceiling above the highest
+    altitude flown is extrapolated linearly from the two highest points (said in the message).
+    """
+    rocs = np.asarray(max_rates_mps, dtype=float)
+    h = np.asarray(altitudes_m, dtype=float)
+    extrapolated: list[str] = []
+    beyond: list[str] = []
+    under: list[str] = []
+
+    def cross(target: float, name: str) -> float | None:
+        below = np.nonzero(rocs <= target)[0]
+        if below.size and below[0] > 0:
+            j = below[0]
+            return float(np.interp(target, [rocs[j], rocs[j - 1]], [h[j], h[j - 1]]))
+        if below.size and below[0] == 0:
+            under.append(name)
+            return None
+        if below.size == 0 and len(h) >= 2:
+            slope = (rocs[-1] - rocs[-2]) / (h[-1] - h[-2])
+            if slope < 0:
+                value = float(h[-1] + (target - rocs[-1]) / slope)
+                if value > CEILING_LIMIT_M:
+                    beyond.append(name)
+                    return None
+                extrapolated.append(name)
+                return value
+            beyond.append(name)
+        return None
+
+    service = cross(service_climb_mps, "service")
+    absolute = cross(0.0, "absolute")
+    message = "maximum climb rate against altitude, interpolated"
+    if extrapolated:
+        message += f"; {' and '.join(extrapolated)} ceiling extrapolated above {h[-1]:.0f} m"
+    if under:
+        message += (f"; {' and '.join(under)} ceiling below {h[0]:.0f} m, the lowest altitude flown "
+                    "(none given)")
+    if not len(h):
+        message = "no climb curve was flown"
+    if beyond:
+        message += (f"; {' and '.join(beyond)} ceiling above {CEILING_LIMIT_M:.0f} m, the top of the modelled "
+                    "atmosphere (none given)")
+    return Ceilings("ok", message, tuple(h.tolist()), tuple(rocs.tolist()), service, absolute, tuple(beyond))
+
+
+def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
+    """Range, endurance and the as-flown averages the Breguet check needs, from a history.
+
+    eta = int(T V) / int(P_e); c = fuel weight / int(P_e) (eq. 4.7 integrated); L/D weighted by
+    d(ln W), the weighting under which eq. 4.12 with a constant L/D reproduces the integral.
+    """
+    t = h["time_s"] - h["time_s"][0]
+    v = h["tas_mps"]
+    air_distance = float(np.trapezoid(v * np.cos(h["gamma_rad"]), t))
+    thrust_power = float(np.trapezoid(h["thrust_n"] * v, t))
+    shaft_energy = float(np.trapezoid(h["shaft_power_w"], t))
+    w = h["weight_n"]
+    lift_to_drag = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
+    fig = {
+        "range_m": air_distance,
+        "ground_distance_m": float(h["distance_m"][-1] - h["distance_m"][0]),
+        "endurance_s": float(t[-1]),
+        "propeller_efficiency": thrust_power / shaft_energy if shaft_energy > 0 else math.nan,
+        "mean_shaft_power_w": shaft_energy / t[-1] if t[-1] > 0 else math.nan,
+        "shaft_energy_j": shaft_energy,
+        "weight_start_n": float(w[0]),
+        "weight_end_n": float(w[-1]),
+        "altitude_mean_m": float(np.mean(h["altitude_m"])),
+        "altitude_max_dev_m": float(np.max(np.abs(h["altitude_m"] - h["altitude_m"][0]))),
+        "tas_start_mps": float(v[0]),
+        "tas_end_mps": float(v[-1]),
+        "tas_mean_mps": air_distance / t[-1] if t[-1] > 0 else math.nan,
+        "density_kgm3": float(np.mean(h["density_kgm3"])),
+        "cl_mean": float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
+        "advance_ratio_mean": float(np.mean(h["advance_ratio"])),
+    }
+    if ac.electric:
+        fig["energy_used_j"] = float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0])
+        fig["battery_energy_j"] = float(np.trapezoid(h["battery_power_w"], t))
+        fig["lift_to_drag"] = float(np.trapezoid(lift_to_drag, t) / t[-1])
+        fig["mean_drag_power_w"] = float(np.trapezoid(h["drag_n"] * v, t) / t[-1])
+    else:
+        fuel_used = float(h["fuel_kg"][0] - h["fuel_kg"][-1])
+        fig["fuel_used_kg"] = fuel_used
+        fig["sfc_per_m"] = fuel_used * u.G0 / shaft_energy if shaft_energy > 0 else math.nan
+        ln_w = np.log(w)
+        d_ln_w = -np.diff(ln_w)
+        mid = 0.5 * (lift_to_drag[1:] + lift_to_drag[:-1])
+        fig["lift_to_drag"] = float(np.sum(mid * d_ln_w) / np.sum(d_ln_w)) if np.sum(d_ln_w) > 0 \
+            else float(np.mean(lift_to_drag))
+    return fig
+
+
+def _entry_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray) -> float:
+    """Mean deceleration from 1.1 x the last (minimum) speed down to it [m/s^2]; NaN if the run
+    started below 1.1 x that speed."""
+    v_s = float(eas_mps[-1])
+    above = np.nonzero(eas_mps >= STALL_ENTRY_SPEED_RATIO * v_s)[0]
+    if len(above) == 0 or above[-1] == len(eas_mps) - 1:
+        return math.nan
+    i = int(above[-1])  # the last sample above 1.1 V_S; interpolate the crossing after it
+    v0, v1 = float(eas_mps[i]), float(eas_mps[i + 1])
+    t_cross = float(time_s[i] + (time_s[i + 1] - time_s[i]) * (v0 - STALL_ENTRY_SPEED_RATIO * v_s) / (v0 - v1))
+    span = float(time_s[-1]) - t_cross
+    return (STALL_ENTRY_SPEED_RATIO - 1.0) * v_s / span if span > 0 else math.nan
+
+
+def _peak_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray, window_s: float = 1.0) -> float:
+    """Largest speed reduction rate over any ``window_s`` of the record [m/s^2]; NaN if shorter."""
+    j = np.searchsorted(time_s, time_s + window_s)
+    ok = j < len(time_s)
+    if not np.any(ok):
+        return math.nan
+    return float(np.max((eas_mps[ok] - eas_mps[j[ok]]) / (time_s[j[ok]] - time_s[ok])))
+
+
+def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
+    """A stall run's figures from its history [SI] (empty for fewer than three samples).
+
+    C_Lmax is the largest aerodynamic lift coefficient reached, ``stall_speed_mps`` the 1-g speed
+    at that C_L and the weight at the time (eq. 3.5, the book's definition). ``minimum_eas_mps``
+    is the certification one (14 CFR 23.49 with the 23.201 procedure): the minimum speed up to the
+    stall (the C_L peak: the mush after it is not the stall), as EAS so that the sinking does not
+    bias it through density; ``deceleration_mps2`` is the entry rate flown from 1.1 times that
+    speed down to it, as FAA AC 25-7 measures it, and ``peak_deceleration_mps2`` the largest over
+    any 1 s of the entry.
+    """
+    if len(h) <= 2:
+        return {}
+    cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
+    j = int(np.argmax(cl))
+    eas = equivalent_airspeed(h["tas_mps"], h["density_kgm3"])
+    k = int(np.argmin(eas[: j + 1]))
+    return {
+        "cl_max": float(cl[j]),
+        "alpha_at_cl_max_rad": float(h["alpha_rad"][j]),
+        "stall_speed_mps": float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
+                                                  cl[j])),
+        "tas_at_cl_max_mps": float(h["tas_mps"][j]),
+        "weight_n": float(h["weight_n"][j]),
+        "density_kgm3": float(h["density_kgm3"][j]),
+        "load_factor_at_cl_max": float(h["lift_n"][j] / h["weight_n"][j]),
+        "minimum_tas_mps": float(h["tas_mps"][k]),
+        "minimum_eas_mps": float(eas[k]),
+        "density_at_minimum_kgm3": float(h["density_kgm3"][k]),
+        "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+        "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+    }

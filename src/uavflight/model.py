@@ -1,0 +1,59 @@
+"""A generated aircraft, ready to fly: the spec, its aerodynamic model and geometry, and where
+its JSBSim files are. The stage between the models (:mod:`uavflight.aero`,
+:mod:`uavflight.geometry`) and the flying; imports no jsbsim.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import book
+from . import units as u
+from .aero import AeroModel
+from .atmosphere import density
+from .geometry import Geometry
+from .spec import AircraftSpec
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """A generated aircraft, ready to fly: its spec, models and where JSBSim finds it."""
+
+    spec: AircraftSpec
+    root: Path
+    aero: AeroModel
+    geometry: Geometry
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def electric(self) -> bool:
+        return self.spec.propulsion.is_electric
+
+    @classmethod
+    def generate(cls, spec: AircraftSpec, out_dir: Path) -> Aircraft:
+        """Generate the JSBSim files for ``spec`` under ``out_dir`` and return the aircraft."""
+        from .generate import generate_aircraft
+
+        generated = generate_aircraft(spec, Path(out_dir))
+        return cls(spec=spec, root=Path(out_dir), aero=generated.aero, geometry=generated.geometry)
+
+    def stall_speed_mps(self, altitude_m: float, weight_n: float | None = None) -> float:
+        """1-g stall speed at the generated C_Lmax (eq. 3.5) [m/s]."""
+        return self.speed_for_cl_mps(self.aero.cl_max, altitude_m, weight_n)
+
+    def speed_for_max_lift_to_drag_mps(self, altitude_m: float, weight_n: float | None = None) -> float:
+        """The book's (L/D)max speed (eq. 4.14) on the generated polar [m/s], flyable or not."""
+        return self.speed_for_cl_mps(math.sqrt(self.aero.cd0 / self.aero.k_induced), altitude_m, weight_n)
+
+    def speed_for_cl_mps(self, cl: float, altitude_m: float, weight_n: float | None = None,
+                         density_kgm3: float | None = None) -> float:
+        """1-g speed at lift coefficient ``cl`` (eq. 3.5) in the ISA at ``altitude_m``, or at
+        ``density_kgm3`` when given [m/s]."""
+        w = self.geometry.gross_mass_kg * u.G0 if weight_n is None else weight_n
+        rho = density(altitude_m) if density_kgm3 is None else density_kgm3
+        return float(book.stall_speed(w, rho, self.spec.wing.area_m2, cl))
