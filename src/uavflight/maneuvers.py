@@ -52,8 +52,9 @@ BATTERY_CHANNELS: tuple[Channel, ...] = (
     Channel("battery_current_a", "systems/battery/current-a"),
     Channel("battery_voltage_v", "systems/battery/voltage-v"),
 )
+FUEL_FLOW_KGPS = "systems/fuel/flow-kgps"
 FUEL_CHANNELS: tuple[Channel, ...] = (
-    Channel("fuel_flow_kgps", "systems/fuel/flow-kgps"),
+    Channel("fuel_flow_kgps", FUEL_FLOW_KGPS),
 )
 GRAVITY_CHANNEL = Channel("gravity_mps2", "accelerations/gravity-ft_sec2", u.FOOT)
 
@@ -152,6 +153,7 @@ def _trim_snapshot(sess: Session, ac: Aircraft, gamma_rad: float, ok: bool, stat
         propeller_rpm=sess["propulsion/engine/propeller-rpm"],
         cl_aero=lift / (qbar * s), cl_weight=w * math.cos(gamma_rad) / (qbar * s),
         cl_table=float(ac.aero.lift_coefficient(alpha)), cd_aero=drag / (qbar * s), gravity_mps2=g,
+        fuel_flow_kgps=sess[FUEL_FLOW_KGPS] if sess.has(FUEL_FLOW_KGPS) else math.nan,
     )
 
 

@@ -52,6 +52,7 @@ class TrimResult:
     cl_table: float = math.nan  # the generated lift curve at the trimmed alpha
     cd_aero: float = math.nan
     gravity_mps2: float = math.nan  # JSBSim's effective gravity at this point
+    fuel_flow_kgps: float = math.nan  # the engine's fuel flow; NaN where the aircraft burns no fuel
 
     @property
     def rate_of_climb_mps(self) -> float:

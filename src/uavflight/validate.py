@@ -668,7 +668,7 @@ class _Validator:
 
         def at(v: float) -> tuple[TrimResult, float]:
             t = trimmed_session(self.ac, h, v, session=sess)[1]
-            return t, (sess["systems/fuel/flow-kgps"] if t.success else math.nan)
+            return t, (t.fuel_flow_kgps if t.success else math.nan)
 
         top = self.full_throttle_level(cond)
         if not top.success:
