@@ -279,7 +279,18 @@ def test_a_stall_entered_faster_than_the_rule_is_a_condition_not_reached(c172_da
     handbook's condition, whatever its speed (the stall run is replaced by hand-set figures)."""
     from uavflight.model import Aircraft
     from uavflight.results import FlightResult, TimeHistory
-    from uavflight.validate import _Validator
+    from uavflight.validate.flights import Flights
+    from uavflight.validate.stall import stall_speed
+
+    class HandSetStall(Flights):
+        """The shared flights, with the stall run replaced by ``run``."""
+
+        def __init__(self, run: FlightResult):
+            super().__init__(ac, c172_data)
+            self.run = run
+
+        def stall_run(self, cond):
+            return self.run
 
     ac = Aircraft.generate(load_spec(AIRCRAFT_DIR / "c172.yaml"), tmp_path)
     fig = _fig(c172_data, "stall_speed[9]")
@@ -288,11 +299,10 @@ def test_a_stall_entered_faster_than_the_rule_is_a_condition_not_reached(c172_da
                "density_at_minimum_kgm3": 1.225, "cl_max": 1.455, "weight_n": 10675.7,
                "load_factor_at_cl_max": 0.96, "deceleration_mps2": 0.7 * u.KNOT}
     for peak_kt, status in ((0.99, "ok"), (1.2, "condition_not_reached")):
-        v = _Validator(ac, c172_data, None)
-        v._stall[cond.pressure_altitude_m] = FlightResult(
-            "stall", "ok", "stall", TimeHistory({}), {**figures, "peak_deceleration_mps2": peak_kt * u.KNOT})
-        sim, _, got, note = v.stall_speed(fig, cond)
-        assert got == status, note
+        flights = HandSetStall(FlightResult(
+            "stall", "ok", "stall", TimeHistory({}), {**figures, "peak_deceleration_mps2": peak_kt * u.KNOT}))
+        got = stall_speed(flights, fig, cond)
+        assert got.status == status, got.note
         # the minimum speed as EAS: 1.225 against the ISA's p0 / (R T0) = 1.225000018 costs 7e-9
-        assert sim == pytest.approx(26.7, rel=1e-6)
-        assert f"at most {peak_kt:.2f} kt/s over any 1 s" in note
+        assert got.simulated == pytest.approx(26.7, rel=1e-6)
+        assert f"at most {peak_kt:.2f} kt/s over any 1 s" in got.note

@@ -1,0 +1,255 @@
+"""The validation data file: its schema, its loading, and where the files are found.
+
+A data file lists what a real aircraft does - a handbook's rate of climb, ceiling, speeds, fuel
+flow, a UAV's endurance - with the conditions each figure holds for, each figure in SI with the
+number as printed beside it. The schema is documented in ``tests/validation/README.md``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import yaml
+
+from .. import units as u
+from ..errors import SpecError, UavflightError
+from ..spec import AircraftSpec
+from .targets import TARGETS
+
+SCHEMA_VERSION = 1
+
+FIGURE_UNITS = frozenset({"m", "m/s", "m^2", "kg", "kg/s", "s", "W", "J", "1"})
+AIRSPEED_TYPES = frozenset({"tas", "eas", "cas", "ground"})
+STALL_DEFINITIONS = frozenset({"minimum_speed", "one_g"})
+
+# SI size of a unit a document prints (for display in the printed unit), from uavflight.units.
+_PRINTED_UNITS: Mapping[str, float] = MappingProxyType({
+    "m": 1.0, "m/s": 1.0, "kg": 1.0, "kg/s": 1.0, "s": 1.0, "W": 1.0, "1": 1.0, "km": 1000.0,
+    "ft": u.FOOT, "ft/min": u.FOOT_PER_MINUTE, "kt": u.KNOT, "mph": u.STATUTE_MILE / u.HOUR,
+    "h": u.HOUR, "min": u.MINUTE, "lb": u.POUND_MASS, "hp": u.HORSEPOWER,
+})
+
+
+@dataclass(frozen=True)
+class PublishedFigure:
+    """One published performance figure of a real aircraft, as the data file gives it (SI)."""
+
+    index: int  # position in the data file's ``figures`` list [-]
+    quantity: str  # snake_case name, e.g. "rate_of_climb"
+    value: float  # the figure [SI unit of ``unit``]
+    unit: str  # its SI unit ("m/s", "m", "kg/s", "s", "1", ...)
+    airspeed_type: str | None  # for speeds: "tas", "eas", "cas" or "ground"
+    published: str  # the figure with its label, as printed
+    printed_value: float  # as printed [printed_unit]
+    printed_unit: str  # "ft/min", "kt", "US gal/h", "h", ...
+    conversion: str  # "direct", "fuel_density", "calibration" or "derived"
+    conversion_note: str
+    fuel_density_kgm3: float | None  # for fuel_density conversions [kg/m^3]
+    conditions: Mapping[str, object] = field(compare=False)
+    source: str = ""
+    verification: str = ""  # "read", "secondary" or "recalled"
+    notes: str = ""
+
+    @property
+    def key(self) -> str:
+        """``quantity[index]``: unique within a data file."""
+        return f"{self.quantity}[{self.index}]"
+
+    @property
+    def target(self) -> float | None:
+        """The issue's tolerance on this figure, or None when it is shown for information."""
+        return TARGETS.get(self.quantity)
+
+    def display_factor(self) -> float:
+        """SI size of the printed unit, for showing values as the document prints them [SI/unit]."""
+        if self.printed_unit in _PRINTED_UNITS:
+            return _PRINTED_UNITS[self.printed_unit]
+        if self.printed_unit == "US gal/h" and self.fuel_density_kgm3 is not None:
+            return self.fuel_density_kgm3 * u.US_GALLON / u.HOUR
+        return 1.0
+
+    @property
+    def display_unit(self) -> str:
+        unit = self.printed_unit if (self.printed_unit in _PRINTED_UNITS or self.display_factor() != 1.0) \
+            else self.unit
+        if self.airspeed_type in ("eas", "cas", "tas") and unit == "kt":
+            return f"kt {self.airspeed_type.upper()}"
+        return unit
+
+
+@dataclass(frozen=True)
+class ValidationData:
+    """A validation data file: what a real aircraft does, and where each figure came from."""
+
+    path: Path
+    aircraft: str  # the spec file stem in aircraft/
+    title: str
+    source: str
+    figures: tuple[PublishedFigure, ...]
+
+
+def _fuel_density_kgm3(conv: Mapping, where: str, problems: list[str]) -> float | None:
+    if "fuel_density_lb_per_us_gal" in conv:
+        return float(conv["fuel_density_lb_per_us_gal"]) * u.POUND_MASS / u.US_GALLON
+    if "fuel_density_kg_per_l" in conv:
+        return float(conv["fuel_density_kg_per_l"]) * 1000.0  # kg/L -> kg/m^3 (SI prefix)
+    problems.append(f"{where}.conversion: method fuel_density needs fuel_density_lb_per_us_gal or "
+                    "fuel_density_kg_per_l")
+    return None
+
+
+def load_validation_data(path: str | Path) -> ValidationData:
+    """Read and check a validation data file (``yaml.safe_load``).
+
+    Raises
+    ------
+    SpecError
+        Every problem at once, each with its path in the file.
+    """
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise SpecError(str(path), [f"cannot be read as YAML: {exc}"]) from exc
+    problems: list[str] = []
+    if not isinstance(doc, dict):
+        raise SpecError(str(path), ["the file must hold a mapping"])
+    if doc.get("schema_version") != SCHEMA_VERSION:
+        problems.append(f"schema_version: must be {SCHEMA_VERSION}, got {doc.get('schema_version')!r}")
+    aircraft = doc.get("aircraft")
+    if not isinstance(aircraft, str) or not aircraft:
+        problems.append(f"aircraft: must name a spec file stem, got {aircraft!r}")
+    raw = doc.get("figures")
+    if not isinstance(raw, list) or not raw:
+        problems.append("figures: must be a non-empty list")
+        raw = []
+    figures = []
+    for i, f in enumerate(raw):
+        where = f"figures[{i}]"
+        if not isinstance(f, dict):
+            problems.append(f"{where}: must be a mapping")
+            continue
+        n_before = len(problems)
+        for key in ("quantity", "value", "unit", "conditions", "as_printed", "conversion", "source",
+                    "verification", "published"):
+            if key not in f:
+                problems.append(f"{where}.{key}: missing")
+        if len(problems) > n_before:
+            continue
+        if f["unit"] not in FIGURE_UNITS:
+            problems.append(f"{where}.unit: must be one of {sorted(FIGURE_UNITS)}, got {f['unit']!r}")
+        if not isinstance(f["value"], (int, float)) or isinstance(f["value"], bool) or \
+                not math.isfinite(float(f["value"])):
+            problems.append(f"{where}.value: must be a finite number, got {f['value']!r}")
+            continue
+        ast = f.get("airspeed_type")
+        if ast is not None and ast not in AIRSPEED_TYPES:
+            problems.append(f"{where}.airspeed_type: must be one of {sorted(AIRSPEED_TYPES)}, got {ast!r}")
+        cond = f["conditions"]
+        if not isinstance(cond, dict):
+            problems.append(f"{where}.conditions: must be a mapping")
+            continue
+        for key in ("altitude_m", "isa", "mass_kg"):
+            if key not in cond:
+                problems.append(f"{where}.conditions.{key}: missing")
+        if f["quantity"] == "stall_speed" and cond.get("stall_definition") not in STALL_DEFINITIONS:
+            problems.append(f"{where}.conditions.stall_definition: must be one of {sorted(STALL_DEFINITIONS)} "
+                            f"(minimum_speed: the certification minimum speed at <= 1 kt/s; one_g: the 1-g speed "
+                            f"at C_Lmax), got {cond.get('stall_definition')!r}")
+        burned = cond.get("fuel_burned_kg")
+        if burned is not None:
+            fuel = cond.get("fuel_kg")
+            if not isinstance(burned, (int, float)) or isinstance(burned, bool) or burned <= 0 or \
+                    not isinstance(fuel, (int, float)) or burned > fuel:
+                problems.append(f"{where}.conditions.fuel_burned_kg: must be a number > 0 and at most "
+                                f"conditions.fuel_kg ({fuel!r}), got {burned!r}")
+        if cond.get("isa") is False and "temperature_offset_k" in cond and \
+                not isinstance(cond["temperature_offset_k"], (int, float)):
+            problems.append(f"{where}.conditions.temperature_offset_k: must be a number")
+        printed = f["as_printed"] if isinstance(f["as_printed"], dict) else {}
+        conv = f["conversion"] if isinstance(f["conversion"], dict) else {}
+        method = conv.get("method", "")
+        density = _fuel_density_kgm3(conv, where, problems) if method == "fuel_density" else None
+        figures.append(PublishedFigure(
+            index=i, quantity=str(f["quantity"]), value=float(f["value"]), unit=str(f["unit"]),
+            airspeed_type=ast, published=str(f["published"]),
+            printed_value=float(printed.get("value", math.nan)), printed_unit=str(printed.get("unit", "")),
+            conversion=str(method), conversion_note=str(conv.get("note", "")), fuel_density_kgm3=density,
+            conditions=MappingProxyType(dict(cond)), source=str(f["source"]),
+            verification=str(f["verification"]), notes=str(f.get("notes", ""))))
+    if problems:
+        raise SpecError(str(path), problems)
+    return ValidationData(path=path, aircraft=aircraft, title=str(doc.get("title", "")),
+                          source=str(doc.get("source", "")), figures=tuple(figures))
+
+
+def default_data_dirs() -> tuple[Path, ...]:
+    """Where validation data is looked for: ``tests/validation/data`` under the working directory
+    and under the source tree this package was installed from (editable install)."""
+    here = Path(__file__).resolve().parents[3] / "tests" / "validation" / "data"
+    cwd = Path.cwd() / "tests" / "validation" / "data"
+    return tuple(dict.fromkeys(p for p in (cwd, here) if p.is_dir()))
+
+
+def _data_aircraft(path: Path) -> str | None:
+    with contextlib.suppress(OSError, yaml.YAMLError, AttributeError):
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        value = doc.get("aircraft")
+        return value if isinstance(value, str) else None
+    return None
+
+
+def find_data_file(spec: AircraftSpec, data_dirs: Sequence[Path] | None = None) -> Path:
+    """The data file whose ``aircraft:`` key names this spec (its file stem, else its name).
+
+    Looked for next to the spec (``<spec dir>/../tests/validation/data``) first, then in
+    :func:`default_data_dirs`. Raises :class:`UavflightError` when there is none.
+    """
+    dirs: list[Path] = list(data_dirs) if data_dirs is not None else []
+    stem = Path(spec.source_path).stem if spec.source_path else spec.name
+    if data_dirs is None:
+        if spec.source_path:
+            near = Path(spec.source_path).resolve().parent.parent / "tests" / "validation" / "data"
+            if near.is_dir():
+                dirs.append(near)
+        dirs.extend(default_data_dirs())
+    for d in dict.fromkeys(Path(x).resolve() for x in dirs):
+        for path in sorted(d.glob("*.yaml")):
+            if _data_aircraft(path) in (stem, spec.name):
+                return path
+    looked = ", ".join(str(d) for d in dirs) or "nowhere (no tests/validation/data found)"
+    raise UavflightError(f"{spec.source_path or spec.name}: no validation data file with 'aircraft: {stem}' "
+                         f"in {looked}")
+
+
+def bundled_validations(data_dirs: Sequence[Path] | None = None) -> list[tuple[Path, Path]]:
+    """(spec path, data path) for every data file whose spec exists in ``aircraft/`` beside it."""
+    pairs = []
+    for d in data_dirs if data_dirs is not None else default_data_dirs():
+        root = Path(d).resolve().parents[2]
+        for path in sorted(Path(d).glob("*.yaml")):
+            stem = _data_aircraft(path)
+            spec = root / "aircraft" / f"{stem}.yaml"
+            if stem and spec.is_file():
+                pairs.append((spec, path))
+    return list(dict.fromkeys(pairs))
+
+
+
+__all__ = [
+    "AIRSPEED_TYPES",
+    "FIGURE_UNITS",
+    "SCHEMA_VERSION",
+    "STALL_DEFINITIONS",
+    "PublishedFigure",
+    "ValidationData",
+    "bundled_validations",
+    "default_data_dirs",
+    "find_data_file",
+    "load_validation_data",
+]

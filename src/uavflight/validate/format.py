@@ -1,0 +1,44 @@
+"""The terminal text of a validation: per aircraft a table in the units the document prints, then
+each figure's note."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from .results import ValidationResult, pct
+
+
+def _shown(x: float | None, factor: float) -> str:
+    """An SI value in a display unit of ``factor`` SI units, to about four digits; "n/a" when absent."""
+    if x is None or not math.isfinite(x):
+        return "n/a"
+    y = x / factor
+    return f"{y:,.0f}" if abs(y) >= 1000 else f"{y:.4g}"
+
+
+def format_results(results: Sequence[ValidationResult]) -> str:
+    """Terminal text: per aircraft a table (values in the units the document prints) and the notes."""
+    lines: list[str] = []
+    for r in results:
+        verdict = "all within target" if r.passed else f"{len(r.missed)} of {len(r.checked)} checked figures MISSED"
+        lines += [f"{r.aircraft}: {r.title}", f"  data {r.data_path}; JSBSim {r.jsbsim_version}; "
+                  f"{r.elapsed_s:.1f} s; {verdict}", ""]
+        head = (f"  {'#':>2} {'figure':<26} {'unit':<9} {'published':>10} {'simulated':>10} {'book':>10} "
+                f"{'error':>8} {'book err':>9} {'target':>7}  verdict")
+        lines += [head, "  " + "-" * (len(head) - 2)]
+        for i, f in enumerate(r.figures, 1):
+            verdict = "--" if f.passed is None else ("pass" if f.passed else "FAIL")
+            target = "--" if f.tolerance is None else f"{100 * f.tolerance:.0f} %"
+            lines.append(f"  {i:>2} {f.key:<26} {f.display_unit:<9} {_shown(f.published, f.display_factor):>10} "
+                         f"{_shown(f.simulated, f.display_factor):>10} {_shown(f.book, f.display_factor):>10} "
+                         f"{pct(f.error):>8} {pct(f.book_error):>9} {target:>7}  {verdict}")
+        lines.append("")
+        for i, f in enumerate(r.figures, 1):
+            lines.append(f"  [{i}] {f.key} ({f.verification}; {f.source}): {f.published_text}. Flown: {f.condition}. "
+                         f"{f.note}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+__all__ = ["format_results"]

@@ -1,0 +1,32 @@
+"""Issue 6's targets: how close a simulated figure must come to the published one to pass."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from types import MappingProxyType
+
+#: Issue 6's targets on |simulated / published - 1|, by quantity. Figures of other quantities are
+#: shown for information (no target). Why each is physically reasonable:
+TARGETS: Mapping[str, float] = MappingProxyType({
+    # A handbook's climb rate is a new aircraft at a test pilot's hands, rounded to 5 ft/min; the
+    # KIAS -> KCAS step of the data is good to about 1 kt, which costs well under 1 % on a flat
+    # ROC curve. 5 % is about 35 ft/min on a 172.
+    "rate_of_climb": 0.05,
+    # The ceiling is where the climb rate is 100 ft/min; a 5 % ceiling error is a ~25 ft/min
+    # climb-rate error there, the same absolute accuracy as at sea level.
+    "service_ceiling": 0.05,
+    # V_max goes as the cube root of power over drag: 5 % in speed is 15 % in P/D, far wider
+    # than the handbook's digits (1 kt), so it checks C_D0 and the propeller at high J.
+    "max_level_speed": 0.05,
+    # Fuel flow is c P: 5 % covers the handbook's 0.1 GPH digits (1.2 %) and mixture practice.
+    "cruise_fuel_flow": 0.05,
+    # V_s goes as C_Lmax^-1/2: 3 % is 6 % in C_Lmax; the handbook prints whole knots (2 %).
+    "stall_speed": 0.03,
+    # Best-glide speed goes as (k / C_D0)^1/4: 3 % is 12 % in the polar's shape.
+    "best_glide_speed": 0.03,
+    # A real flight in real weather with an unpublished speed schedule and fuel quantity:
+    # 10 % is the issue's allowance for the flight's unknowns.
+    "endurance": 0.10,
+})
+
+__all__ = ["TARGETS"]
