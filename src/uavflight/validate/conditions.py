@@ -17,6 +17,7 @@ from ..atmosphere import R_AIR, RHO0, equivalent_airspeed, isa
 from ..errors import SpecError, UavflightError
 from ..maneuvers import open_session
 from ..model import Aircraft
+from ..properties import pressure_altitude_m, set_temperature_bias, temperature_k
 from .data import PublishedFigure, ValidationData
 
 if TYPE_CHECKING:
@@ -151,18 +152,23 @@ def matched_session(ac: Aircraft, cond: FlightCondition) -> tuple[Session, float
     ISA: the pressure altitude is the geometric one. Otherwise JSBSim's temperature bias and
     the geometric altitude are iterated until its pressure altitude and temperature are the
     condition's (a warm atmosphere puts a pressure level higher).
+
+    Raises
+    ------
+    UavflightError
+        The iteration did not match within 20 steps.
     """
-    sess = open_session(ac, 1.0 / 120.0)
+    sess = open_session(ac)  # the maneuvers' own step: the trims flown in it are theirs
     h = cond.pressure_altitude_m
     if cond.isa:
         return sess, h
     bias = cond.temperature_offset_k
     for _ in range(20):
-        sess["atmosphere/delta-T"] = bias / u.RANKINE
-        sess.set_initial_conditions(h, 30.0)
+        set_temperature_bias(sess, bias)
+        sess.set_initial_conditions(h, 30.0)  # any airspeed: only the atmosphere at h is read
         sess.run_ic()
-        hp = sess["atmosphere/pressure-altitude"] * u.FOOT
-        t = sess["atmosphere/T-R"] * u.RANKINE
+        hp = pressure_altitude_m(sess)
+        t = temperature_k(sess)
         if abs(hp - cond.pressure_altitude_m) < PRESSURE_ALTITUDE_MATCH_M and \
                 abs(t - cond.temperature_k) < TEMPERATURE_MATCH_K:
             return sess, h
