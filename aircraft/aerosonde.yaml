@@ -1,7 +1,7 @@
 # aerosonde: Aerosonde Mk 1/2-class meteorological UAV, loaded as "Laima" for the first unmanned
 # Atlantic crossing (Bell Island, Newfoundland -> Benbecula, 20-21 Aug 1998).
 #
-# Where every number came from (full citations: tests/validation/README.md):
+# Where every number came from (full citations: src/uavflight/data/validation/README.md):
 #   [ARA]  Aerosonde Robotic Aircraft web site, "Trans-Atlantic Crossing" (archived 2002):
 #          3,270 km in 26 h 45 min at 1,680 m, "a gallon and a half of fuel" (the burn, see [AWST]).
 #   [MK2]  Aerosonde Mk 2 specification (Aerosonde home page, quoted in T. Worthington, "Visit to
@@ -11,7 +11,7 @@
 #          fuel remaining after burning 4 kg in the 26.75 h flight, so 5 kg were on board.
 #   [B&M]  Beard & McLain, Small Unmanned Aircraft (Princeton 2012), app. E, Aerosonde model:
 #          S = 0.55 m2, c = 0.19 m, e = 0.9, parasitic drag C_D,p = 0.0437.
-# Published inputs are used unmodified and repeated in tests/validation/data/aerosonde.yaml.
+# Published inputs are used unmodified and repeated in src/uavflight/data/validation/aerosonde.yaml.
 # Nothing here was fitted to the reported endurance or range.
 # The real aircraft has an inverted-V tail on a boom; it is entered as equivalent horizontal and
 # vertical areas (the spec has no V-tail).

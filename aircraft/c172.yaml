@@ -1,6 +1,6 @@
 # c172: Cessna 172P Skyhawk (1981-86), Lycoming O-320-D2J, at its 2,400 lb maximum weight.
 #
-# Where every number came from (full citations and how each was checked: tests/validation/README.md).
+# Where every number came from (full citations and how each was checked: src/uavflight/data/validation/README.md).
 #   [POH]  Cessna Aircraft Co., Pilot's Operating Handbook, Skyhawk Model 172P (1981), sec. 1
 #          "Performance - Specifications" and sec. 6: max weight 2,400 lb, standard empty weight
 #          1,414 lb, 43 US gal total / 40 US gal usable fuel, O-320-D2J 160 BHP at 2,700 rpm,
@@ -16,7 +16,7 @@
 #          tests of a 172P (closed-throttle glides at 5,000 ft and 2,200 lb; J. Aircraft/JAAER 1995
 #          "bootstrap" paper). Seen as quoted in fugalh/lowry py/test/test_lowry.py (secondary).
 #          The only drag polar found that was measured on this type; it includes the idling
-#          propeller's drag (see tests/validation/README.md for what that does to each figure).
+#          propeller's drag (see src/uavflight/data/validation/README.md for what that does to each figure).
 #   [LYC]  Lycoming, best-economy brake SFC 0.420 lb/(BHP h) with manual leaning at cruise up to
 #          85 % power (0.460 at best power), as printed for the O-540-J3A5D (the six-cylinder member
 #          of the O-320's engine family) and quoted in rbreslow/the-bootstrap-approach
@@ -25,10 +25,10 @@
 #          same wing): propeller efficiency 0.8.
 #   [AvD]  Abbott & von Doenhoff, Theory of Wing Sections (1959), NACA 2412, as read in Anderson,
 #          Aircraft Performance and Design (1999) fig. 2.6: a0 = 0.105 /deg, alpha_L0 = -2.2 deg.
-# Nothing here was fitted to the performance figures in tests/validation/data/c172.yaml.
+# Nothing here was fitted to the performance figures in src/uavflight/data/validation/c172.yaml.
 # Spec-format limits met (see README): no wing twist (the 172 has ~3 deg washout), no constant-chord
 # centre section, no flaps, no wheel fairings flag. Lowry's C_D0 contains the idling propeller's
-# drag, which the generated propeller adds again in a glide (tests/validation/README.md).
+# drag, which the generated propeller adds again in a glide (src/uavflight/data/validation/README.md).
 name: c172
 description: Cessna 172P Skyhawk, 2,400 lb, 160 hp Lycoming O-320-D2J, fixed-pitch 75 in propeller
 wing:

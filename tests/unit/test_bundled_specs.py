@@ -24,7 +24,7 @@ from uavflight.spec import AircraftSpec, load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 AIRCRAFT_DIR = ROOT / "aircraft"
-DATA_DIR = ROOT / "tests" / "validation" / "data"
+DATA_DIR = ROOT / "src" / "uavflight" / "data" / "validation"  # uavflight.validate.bundled_data_dir()
 SPEC_PATHS = sorted(AIRCRAFT_DIR.glob("*.yaml"))
 DATA_PATHS = sorted(DATA_DIR.glob("*.yaml"))
 

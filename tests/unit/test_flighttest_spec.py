@@ -270,7 +270,8 @@ def test_load_script_reports_yaml_errors_with_line_and_refuses_python_tags(tmp_p
 def test_scripts_are_told_apart_from_specs_and_other_yaml(tmp_path):
     assert all(is_flight_test_script(p) for p in SCRIPTS)
     assert not any(is_flight_test_script(p) for p in AIRCRAFT.glob("*.yaml"))
-    assert not any(is_flight_test_script(p) for p in (ROOT / "tests" / "validation" / "data").glob("*.yaml"))
+    validation_data = ROOT / "src" / "uavflight" / "data" / "validation"
+    assert not any(is_flight_test_script(p) for p in validation_data.glob("*.yaml"))
     broken = tmp_path / "broken.yaml"  # a script with a YAML error is still a script, to be reported
     broken.write_text("aircraft: a.yaml\nsegments:\n  - climb: {to_altitude_m: [\n")
     assert is_flight_test_script(broken)

@@ -1,5 +1,6 @@
 """Validation against real aircraft (issue 6): the bundled specs built from public data, flown in
-real JSBSim through the conditions of their published figures (tests/validation/data).
+real JSBSim through the conditions of their published figures (the package data in
+src/uavflight/data/validation).
 
 Every figure that issue 6 sets a target for is asserted against its published value with that
 target (uavflight.validate.TARGETS: 5 % on the 172's sea-level climb, service ceiling, maximum level
@@ -39,7 +40,7 @@ from uavflight.validate import (
 )
 
 ROOT = Path(__file__).resolve().parents[2]
-DATA_DIR = ROOT / "tests" / "validation" / "data"
+DATA_DIR = ROOT / "src" / "uavflight" / "data" / "validation"  # uavflight.validate.bundled_data_dir()
 AIRCRAFT_DIR = ROOT / "aircraft"
 
 # Misses measured with jsbsim 1.3.3 (uavflight validate), each with its likely cause as the
@@ -231,7 +232,8 @@ def test_targets_are_issue_6s():
                              "endurance": 0.10}
 
 
-def test_data_file_found_by_aircraft_key():
+def test_data_file_found_by_aircraft_key(monkeypatch):
+    monkeypatch.delenv("UAVFLIGHT_VALIDATION_PATH", raising=False)  # the bundled data only
     assert find_data_file(load_spec(AIRCRAFT_DIR / "c172.yaml")) == (DATA_DIR / "c172.yaml").resolve()
     with pytest.raises(UavflightError, match="no validation data file"):
         find_data_file(load_spec(AIRCRAFT_DIR / "sentinel.yaml"))

@@ -1,6 +1,7 @@
 """Validation against real aircraft: fly a spec through the conditions of published figures.
 
-A data file in ``tests/validation/data`` (schema: ``tests/validation/README.md``) lists what a real
+A data file (the bundled ones in ``src/uavflight/data/validation``, with their schema and sources in
+its ``README.md``; more on the search path of :func:`default_data_dirs`) lists what a real
 aircraft does - a handbook's rate of climb, ceiling, speeds, fuel flow, a UAV's endurance - with
 the conditions each figure holds for. :func:`validate` generates the spec's aircraft, flies each
 figure's conditions in JSBSim with the existing maneuvers and sets three numbers side by side:

@@ -2,13 +2,20 @@
 
 A data file lists what a real aircraft does - a handbook's rate of climb, ceiling, speeds, fuel
 flow, a UAV's endurance - with the conditions each figure holds for, each figure in SI with the
-number as printed beside it. The schema is documented in ``tests/validation/README.md``.
+number as printed beside it. The schema and every source are documented beside the bundled files,
+in ``src/uavflight/data/validation/README.md``.
+
+Data files are looked for in the directories of ``UAVFLIGHT_VALIDATION_PATH`` first, then in the
+data shipped with the package (:func:`bundled_data_dir`); ``uavflight validate --data FILE``
+names one file directly.
 """
 
 from __future__ import annotations
 
 import contextlib
+import importlib.resources
 import math
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,6 +29,8 @@ from ..spec import AircraftSpec
 from .targets import TARGETS
 
 SCHEMA_VERSION = 1
+#: Directories searched for validation data before the bundled data, separated by os.pathsep.
+VALIDATION_PATH_ENV = "UAVFLIGHT_VALIDATION_PATH"
 
 FIGURE_UNITS = frozenset({"m", "m/s", "m^2", "kg", "kg/s", "s", "W", "J", "1"})
 AIRSPEED_TYPES = frozenset({"tas", "eas", "cas", "ground"})
@@ -106,15 +115,25 @@ def _fuel_density_kgm3(conv: Mapping, where: str, problems: list[str]) -> float 
 def load_validation_data(path: str | Path) -> ValidationData:
     """Read and check a validation data file (``yaml.safe_load``).
 
+    Parameters
+    ----------
+    path
+        The data file (``find_data_file`` finds one by its aircraft).
+
     Raises
     ------
     SpecError
-        Every problem at once, each with its path in the file.
+        The file cannot be read (a missing file among them), or every problem in it at once, each
+        with its path in the file; the message starts with the file's path.
     """
     path = Path(path)
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SpecError(str(path), [f"(file): cannot be read: {exc.strerror or exc}"]) from exc
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
         raise SpecError(str(path), [f"cannot be read as YAML: {exc}"]) from exc
     problems: list[str] = []
     if not isinstance(doc, dict):
@@ -188,15 +207,45 @@ def load_validation_data(path: str | Path) -> ValidationData:
                           source=str(doc.get("source", "")), figures=tuple(figures))
 
 
+def bundled_data_dir() -> Path:
+    """The validation data shipped with the package: ``uavflight/data/validation``.
+
+    Found through :mod:`importlib.resources`, so it is the same directory in a source tree, an
+    editable install and a wheel. It holds one data file per validated aircraft and, in
+    ``aircraft/``, the specs they validate.
+    """
+    root = importlib.resources.files("uavflight") / "data" / "validation"
+    if not isinstance(root, Path):  # e.g. imported from a zip: the files are read as files, so none here
+        raise UavflightError(f"the bundled validation data is not a directory on disk ({root}); name a data "
+                             f"directory in {VALIDATION_PATH_ENV}")
+    return root.absolute()
+
+
 def default_data_dirs() -> tuple[Path, ...]:
-    """Where validation data is looked for: ``tests/validation/data`` under the working directory
-    and under the source tree this package was installed from (editable install)."""
-    here = Path(__file__).resolve().parents[3] / "tests" / "validation" / "data"
-    cwd = Path.cwd() / "tests" / "validation" / "data"
-    return tuple(dict.fromkeys(p for p in (cwd, here) if p.is_dir()))
+    """Where validation data is looked for, in order: each directory of the environment variable
+    ``UAVFLIGHT_VALIDATION_PATH`` (separated by :data:`os.pathsep`, empty entries ignored), then
+    the bundled data (:func:`bundled_data_dir`).
+
+    Raises
+    ------
+    UavflightError
+        An entry of ``UAVFLIGHT_VALIDATION_PATH`` is not a directory (a misspelt path would
+        otherwise be passed over without a word).
+    """
+    dirs = []
+    for entry in os.environ.get(VALIDATION_PATH_ENV, "").split(os.pathsep):
+        if not entry:
+            continue
+        d = Path(entry).expanduser()
+        if not d.is_dir():
+            raise UavflightError(f"{VALIDATION_PATH_ENV}: {entry!r} is not a directory")
+        dirs.append(d.absolute())
+    dirs.append(bundled_data_dir())
+    return tuple(dict.fromkeys(dirs))
 
 
 def _data_aircraft(path: Path) -> str | None:
+    """The ``aircraft:`` key of a data file, or None when it has none or is not one."""
     with contextlib.suppress(OSError, yaml.YAMLError, AttributeError):
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
         value = doc.get("aircraft")
@@ -204,41 +253,67 @@ def _data_aircraft(path: Path) -> str | None:
     return None
 
 
+def _data_files(dirs: Sequence[Path]) -> dict[str, Path]:
+    """The data file of each aircraft stem: the first in ``dirs`` (in order, then by file name)
+    names it, so a directory earlier on the search path overrides a later one's."""
+    found: dict[str, Path] = {}
+    for d in dict.fromkeys(Path(x).resolve() for x in dirs):
+        for path in sorted(d.glob("*.yaml")):
+            stem = _data_aircraft(path)
+            if stem is not None:
+                found.setdefault(stem, path)
+    return found
+
+
 def find_data_file(spec: AircraftSpec, data_dirs: Sequence[Path] | None = None) -> Path:
     """The data file whose ``aircraft:`` key names this spec (its file stem, else its name).
 
-    Looked for next to the spec (``<spec dir>/../tests/validation/data``) first, then in
-    :func:`default_data_dirs`. Raises :class:`UavflightError` when there is none.
+    Parameters
+    ----------
+    spec
+        The aircraft spec.
+    data_dirs
+        Directories to search, in order; None: :func:`default_data_dirs`
+        (``UAVFLIGHT_VALIDATION_PATH``, then the bundled data).
+
+    Raises
+    ------
+    UavflightError
+        No data file names the spec; the message lists the directories searched.
     """
-    dirs: list[Path] = list(data_dirs) if data_dirs is not None else []
+    dirs = list(data_dirs) if data_dirs is not None else list(default_data_dirs())
     stem = Path(spec.source_path).stem if spec.source_path else spec.name
-    if data_dirs is None:
-        if spec.source_path:
-            near = Path(spec.source_path).resolve().parent.parent / "tests" / "validation" / "data"
-            if near.is_dir():
-                dirs.append(near)
-        dirs.extend(default_data_dirs())
-    for d in dict.fromkeys(Path(x).resolve() for x in dirs):
-        for path in sorted(d.glob("*.yaml")):
-            if _data_aircraft(path) in (stem, spec.name):
-                return path
-    looked = ", ".join(str(d) for d in dirs) or "nowhere (no tests/validation/data found)"
+    for aircraft, path in _data_files(dirs).items():
+        if aircraft in (stem, spec.name):
+            return path
+    looked = ", ".join(str(d) for d in dirs) or "nowhere (no directory given)"
     raise UavflightError(f"{spec.source_path or spec.name}: no validation data file with 'aircraft: {stem}' "
                          f"in {looked}")
 
 
 def bundled_validations(data_dirs: Sequence[Path] | None = None) -> list[tuple[Path, Path]]:
-    """(spec path, data path) for every data file whose spec exists in ``aircraft/`` beside it."""
-    pairs = []
-    for d in data_dirs if data_dirs is not None else default_data_dirs():
-        root = Path(d).resolve().parents[2]
-        for path in sorted(Path(d).glob("*.yaml")):
-            stem = _data_aircraft(path)
-            spec = root / "aircraft" / f"{stem}.yaml"
-            if stem and spec.is_file():
-                pairs.append((spec, path))
-    return list(dict.fromkeys(pairs))
+    """(spec path, data path) for every data file on the search path whose spec is found.
 
+    A data file's spec is ``aircraft/<stem>.yaml`` in the data file's own directory, else in the
+    bundled data's (:func:`bundled_data_dir`), ``<stem>`` being its ``aircraft:`` key; a data file
+    without a spec is left out. Of several data files naming one aircraft, the first on the search
+    path is taken (as :func:`find_data_file` does).
+
+    Parameters
+    ----------
+    data_dirs
+        Directories to search, in order; None: :func:`default_data_dirs`.
+    """
+    bundled_specs = bundled_data_dir() / "aircraft"
+    pairs = []
+    for stem, path in _data_files(data_dirs if data_dirs is not None else default_data_dirs()).items():
+        for d in (path.parent / "aircraft", bundled_specs):
+            spec = d / f"{stem}.yaml"
+            if spec.is_file():
+                # resolved: a bundled spec is a link to the repository's aircraft/ in a source tree
+                pairs.append((spec.resolve(), path))
+                break
+    return pairs
 
 
 __all__ = [
@@ -246,8 +321,10 @@ __all__ = [
     "FIGURE_UNITS",
     "SCHEMA_VERSION",
     "STALL_DEFINITIONS",
+    "VALIDATION_PATH_ENV",
     "PublishedFigure",
     "ValidationData",
+    "bundled_data_dir",
     "bundled_validations",
     "default_data_dirs",
     "find_data_file",

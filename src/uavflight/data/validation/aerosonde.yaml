@@ -1,6 +1,6 @@
 # Published figures of the Aerosonde "Laima", first unmanned aircraft across the North Atlantic
 # (Bell Island, Newfoundland 09:59 UTC 20 Aug 1998 -> Benbecula, Outer Hebrides 12:44 UTC 21 Aug),
-# to check aircraft/aerosonde.yaml against. Schema and sources: tests/validation/README.md.
+# to check aircraft/aerosonde.yaml against. Schema and sources: README.md beside it.
 # Verification levels as in c172.yaml: read / secondary / recalled.
 # This was a real flight in real weather, not an ISA test point: moderate to heavy rain for 14-18 h,
 # winds not published (the mean ground speed, 34 m/s, is above a typical Aerosonde cruise airspeed,

@@ -1,5 +1,5 @@
 # Published performance of the Cessna 172P Skyhawk, to check aircraft/c172.yaml against.
-# Schema and every source: tests/validation/README.md. Values are SI; "as_printed" is the number
+# Schema and every source: README.md beside this file. Values are SI; "as_printed" is the number
 # and unit exactly as the document prints them; "verification" says how this session saw it:
 #   read       in a stored copy of the cited document itself
 #   secondary  in a secondary source quoting the document (named in the notes)
