@@ -17,12 +17,13 @@ from uavflight.cli import main
 from uavflight.errors import SpecError, UavflightError
 from uavflight.spec import load_spec
 from uavflight.validate import (
+    VALIDATION_PATH_ENV,
+    bundled_data_dir,
     bundled_validations,
     default_data_dirs,
     find_data_file,
     load_validation_data,
 )
-from uavflight.validate.data import VALIDATION_PATH_ENV, bundled_data_dir
 
 ROOT = Path(__file__).resolve().parents[2]
 AIRCRAFT_DIR = ROOT / "aircraft"

@@ -37,8 +37,10 @@ The package, one stage to a module:
 
 from .conditions import FlightCondition, flight_condition, indicated_to_equivalent_mps, nonstandard_atmosphere
 from .data import (
+    VALIDATION_PATH_ENV,
     PublishedFigure,
     ValidationData,
+    bundled_data_dir,
     bundled_validations,
     default_data_dirs,
     find_data_file,
@@ -51,11 +53,13 @@ from .targets import TARGETS
 
 __all__ = [
     "TARGETS",
+    "VALIDATION_PATH_ENV",
     "FigureResult",
     "FlightCondition",
     "PublishedFigure",
     "ValidationData",
     "ValidationResult",
+    "bundled_data_dir",
     "bundled_validations",
     "default_data_dirs",
     "find_data_file",
