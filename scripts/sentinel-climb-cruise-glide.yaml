@@ -19,7 +19,7 @@ segments:
   - stall: {}
 checks:
   # 3 %: the book's time-to-climb integral (eq. 4.6 over altitude) takes the level-flight polar and
-  # all of the thrust along the path, -0.3 to -1.7 % apart (JSBSIM-NOTES), and this climb starts
+  # all of the thrust along the path, -0.3 to -1.7 % apart as measured, and this climb starts
   # from level flight, pitching up in its first seconds
   - {quantity: time_to_climb_s, segment: climb, within_percent_of_book: 3}
   # 2 %: compare's climb tolerance; the as-flown book takes the C_L and T cos(alpha) flown

@@ -1,14 +1,15 @@
 """The autopilot as a JSBSim ``<system>``: its gains designed from the generated aircraft.
 
 The loops run inside JSBSim, in C++, so a long mission costs little more than JSBSim's own
-stepping (``shared/JSBSIM-NOTES.md``: the same loop in Python halves the step rate). The
+stepping (the same loop in Python, some 25 property accesses a step, halved the step rate
+measured on a generated 150 kg UAV). The
 harness only sets modes and targets between segments.
 
-Loops (JSBSIM-NOTES trap 11: elevator on pitch/speed with throttle on the other, never alpha
+Loops (``docs/jsbsim-behaviour.md``, "Loop pairing": elevator on pitch/speed with throttle on the other, never alpha
 with elevator and altitude with throttle):
 
 * roll: aileron holds ``ap/roll-cmd-rad`` (wings level), PID with roll-rate damping; needed
-  in every powered segment because propeller torque rolls the aircraft (trap 10);
+  in every powered segment because propeller torque rolls the aircraft;
 * yaw: rudder drives sideslip to zero, with yaw-rate damping and an integral for torque;
 * pitch: an inner pitch-attitude loop with pitch-rate damping, and an outer loop that sets the
   attitude either from a flight-path command (altitude hold) or from an airspeed error

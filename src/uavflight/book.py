@@ -1,7 +1,7 @@
 """The book's closed-form equations, as pure functions on SI floats or numpy arrays.
 
 Every function cites its equation in P. G. Fahlstrom and T. J. Gleason, *Introduction to UAV
-Systems*, 4th ed., Wiley 2012 (chapters 3, 4 and 6), as restated in ``shared/BOOK-EQUATIONS.md``.
+Systems*, 4th ed., Wiley 2012 (chapters 3, 4 and 6); errors in the printed text are marked ERRATA.
 ``sfc_per_m`` is the book's c: weight of fuel per unit of shaft work [N/J = 1/m]
 (see :func:`uavflight.units.sfc_per_m_from_kg_per_kwh`). Weights are forces [N].
 

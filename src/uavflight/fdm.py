@@ -1,10 +1,11 @@
 """The one module that imports jsbsim: a session on a generated aircraft, and the unit boundary.
 
 JSBSim works in feet, slugs, pounds and degrees; everything that crosses this module's edge is
-SI. Two JSBSim traps are closed here (``shared/JSBSIM-NOTES.md`` 1): reading an unknown property
-raises, and *setting* one would silently create it, so :class:`Session` refuses to set a property
-that does not exist; ``load_model`` and ``run_ic`` return False instead of raising, so they are
-checked and turned into :class:`~uavflight.errors.SimulationError` with context.
+SI. Two JSBSim behaviours are closed here (``docs/jsbsim-behaviour.md``, "Properties and
+loading"): reading an unknown property raises, and *setting* one would silently create it, so
+:class:`Session` refuses to set a property that does not exist; ``load_model`` and ``run_ic``
+return False instead of raising, so they are checked and turned into
+:class:`~uavflight.errors.SimulationError` with context.
 """
 
 from __future__ import annotations
@@ -154,7 +155,7 @@ class Session:
         The aircraft's name.
     dt_s
         Integration step [s]. Fixed before the model loads, because JSBSim's integrators,
-        filters and actuators capture it at load time (JSBSIM-NOTES trap 7).
+        filters and actuators capture it at load time (``FGFCSComponent.cpp``).
     """
 
     def __init__(self, aircraft_root: str | Path, model: str, dt_s: float = DEFAULT_DT_S):
@@ -227,8 +228,9 @@ class Session:
     ) -> None:
         """Set the initial state for the next :meth:`run_ic`.
 
-        The terrain goes below the test altitude (trap 12: with terrain at 0 the gear touches at
-        sea level and trim fails), and the flight-path angle after the airspeed (trap 5).
+        The terrain goes below the test altitude (with terrain at 0 the gear touches at sea level
+        and trim fails), and the flight-path angle after the airspeed, which would reset it
+        (``docs/jsbsim-behaviour.md``, "Initial conditions and trim").
         """
         if terrain_m is None:
             terrain_m = min(altitude_m - 300.0, 0.0) if altitude_m < 300.0 else 0.0

@@ -61,7 +61,8 @@ GRAVITY_CHANNEL = Channel("gravity_mps2", "accelerations/gravity-ft_sec2", u.FOO
 EARTH_ROTATION_RADPS = 7.292115e-5  # WGS84 [rad/s]
 EARTH_RADIUS_M = 6378137.0  # WGS84 equatorial [m]
 #: Latitude of every initial condition: where JSBSim's rotating-Earth effective gravity is
-#: closest to g0 (at the equator it is 0.3 % lower, JSBSIM-NOTES trap 13).
+#: closest to g0 (at the equator it is 0.3 % lower:
+#: JSBSim flies a rotating WGS84 Earth, FGInertial.cpp).
 TEST_LATITUDE_RAD = 45.0 * u.DEGREE
 TRIM_DT_S = 1.0 / 120.0
 #: Step of the long cruise and loiter legs. Measured against 1/120 s on the sentinel, the electric
@@ -96,7 +97,7 @@ def open_session(ac: Aircraft, dt_s: float = DEFAULT_DT_S) -> Session:
 
 
 def _start_propulsion(sess: Session, ac: Aircraft, throttle: float) -> None:
-    """Start the engine after ``run_ic`` (JSBSIM-NOTES trap 2: set before it, it is reset)."""
+    """Start the engine after ``run_ic`` (RunIC re-initialises the engines: set before it, it is reset)."""
     sess["fcs/throttle-cmd-norm"] = throttle
     if ac.electric:
         return
@@ -111,7 +112,7 @@ def _set_ignition(sess: Session, on: bool) -> None:
 
 
 def _hold_energy_counters(sess: Session, hold: bool) -> None:
-    """Hold the battery integrator while trim iterates the FCS (trap 8)."""
+    """Hold the battery integrator while trim iterates the FCS (FGTrim steps the systems)."""
     if sess.has("systems/battery/hold"):
         sess["systems/battery/hold"] = 1.0 if hold else 0.0
 
@@ -203,14 +204,14 @@ def _trimmed(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: float =
     # Trim and spin-up at a fine step whatever the segment's step: JSBSim's propeller steady
     # state integrates the rotor speed with the current dt, and with a light propeller on an
     # electric motor it does not converge at dt >= 1/60 s. The FCS keeps the step it was loaded
-    # with (trap 7), which is the step the segment then flies at.
+    # with (FGFCSComponent.cpp), which is the step the segment then flies at.
     sess.set_dt(min(run_dt, TRIM_DT_S))
     sess.set_initial_conditions(altitude_m, tas_mps, gamma_rad, latitude_rad=TEST_LATITUDE_RAD)
     sess.run_ic()
     _start_propulsion(sess, ac, throttle_guess)
     _hold_energy_counters(sess, True)
     if ac.electric:
-        # FGElectric starts at 0 rpm (trap 9): spin the propeller up at the IC before trimming.
+        # FGElectric starts at 0 rpm (it has no starter): spin the propeller up at the IC before trimming.
         sess.run_steps(max(1, round(electric_spinup_s / sess.dt_s)))
         sess.set_initial_conditions(altitude_m, tas_mps, gamma_rad, latitude_rad=TEST_LATITUDE_RAD)
         sess.run_ic()
@@ -241,9 +242,9 @@ def trimmed_session(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: 
     """A session trimmed at the condition, to fly on from (scripted flights, :mod:`uavflight.flighttest`).
 
     The same procedure as every maneuver's trim: initial conditions, ``run_ic``, the engine
-    started after it (trap 2), the battery counter held through the trim and reset after it
-    (trap 8), an electric propeller first spun up for ``electric_spinup_s`` [s] (trap 9; at
-    least one step).
+    started after it, the battery counter held through the trim and reset after it, an electric
+    propeller first spun up for ``electric_spinup_s`` [s] (at least one step); the reasons are in
+    ``docs/jsbsim-behaviour.md``, "Initial conditions and trim".
 
     Parameters
     ----------
@@ -737,7 +738,7 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
 
     Figures: :func:`stall_figures` (C_Lmax and the 1-g stall speed, the book's; the minimum
     speed and the entry rate, the certification definition a handbook prints). Trim's failure
-    speed is not the stall speed (trap 14), so the stall is flown.
+    speed is not the stall speed (the controls run out first), so the stall is flown.
     """
     v0 = 1.3 * ac.stall_speed_mps(altitude_m)
     sess, t = _trimmed(ac, altitude_m, v0, 0.0, dt_s)

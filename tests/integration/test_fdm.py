@@ -1,4 +1,7 @@
-"""The JSBSim boundary refuses what JSBSim would silently accept (JSBSIM-NOTES trap 1)."""
+"""The JSBSim boundary refuses what JSBSim would silently accept.
+
+See docs/jsbsim-behaviour.md, "Properties and loading".
+"""
 
 from pathlib import Path
 

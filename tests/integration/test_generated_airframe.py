@@ -33,7 +33,7 @@ from uavflight.units import DEGREE, FOOT, G0, INCH, POUND_FORCE, PSF, SLUG, SLUG
 AIRCRAFT = sorted((Path(__file__).resolve().parents[2] / "aircraft").glob("*.yaml"))
 DT_S = 1.0 / 120.0
 HANDS_OFF_S = 60.0
-TERRAIN_BELOW_M = 300.0  # trap 12: terrain well below the trim altitude, so no wheel touches
+TERRAIN_BELOW_M = 300.0  # terrain well below the trim altitude, so no wheel touches
 
 
 @pytest.fixture(scope="module", params=AIRCRAFT, ids=lambda p: p.stem)
@@ -45,7 +45,7 @@ def generated(request, tmp_path_factory):
 def _fdm(g) -> jsbsim.FGFDMExec:
     f = jsbsim.FGFDMExec(None)
     f.set_debug_level(0)
-    f.set_dt(DT_S)  # before load (trap 7)
+    f.set_dt(DT_S)  # before load: FCS components take the step when built
     f.set_aircraft_path(str(g.root_dir))
     assert f.load_model(g.model_name)
     return f
@@ -150,16 +150,16 @@ def _trim_level(f, spec, h_m: float, v_mps: float) -> tuple[bool, str]:
         f["ic/terrain-elevation-ft"] = (h_m - TERRAIN_BELOW_M) / FOOT
         f["ic/h-sl-ft"] = h_m / FOOT
         f["ic/vt-fps"] = v_mps / FOOT
-        f["ic/gamma-deg"] = 0.0  # after the airspeed (trap 5)
+        f["ic/gamma-deg"] = 0.0  # after the airspeed, which would reset it
         f.run_ic()
 
     ic()
     f["fcs/throttle-cmd-norm"] = 0.5
-    if spec.propulsion.is_electric:  # FGElectric starts at 0 rpm (trap 9): spin up, then re-IC
+    if spec.propulsion.is_electric:  # FGElectric starts at 0 rpm: spin up, then re-IC
         for _ in range(round(2.0 / DT_S)):
             f.run()
         ic()
-    else:  # engine start after run_ic (trap 2)
+    else:  # engine start after run_ic, which re-initialises the engines
         f["fcs/mixture-cmd-norm"] = 1.0
         f["propulsion/magneto_cmd"] = 3
         f["propulsion/set-running"] = -1
@@ -226,7 +226,7 @@ def test_level_trim_on_the_lift_curve_and_hands_off(generated, label, frac):
     # The lift carries the weight: W/(qS) equals the table C_L once the thrust's own lift
     # T sin(alpha) is taken off (it is up to 1.4 % of W at 1.15 V_stall). The 1 % tolerance
     # holds the remaining 0.3 %: JSBSim flies a rotating Earth whose effective gravity at the
-    # equator is below g0 (JSBSIM-NOTES trap 13).
+    # equator is below g0 (a rotating WGS84 Earth, FGInertial.cpp).
     cl_weight = (weight - thrust * math.sin(alpha)) / (qbar * s)
     assert cl_weight == pytest.approx(cl_table, rel=0.01), (
         f"{where}: W/(qS) = {weight / (qbar * s):.5f}, less thrust lift = {cl_weight:.5f}, "

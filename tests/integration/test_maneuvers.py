@@ -135,7 +135,7 @@ def test_steady_climb_matches_book_with_as_flown_thrust(sentinel):
     assert t.throttle == pytest.approx(1.0, abs=2e-3)  # the climb is at full throttle
     w = t.mass_kg * t.gravity_mps2
     roc_book = (t.thrust_n * v - _book_drag(sentinel, w, t.density_kgm3, v) * v) / w  # eq. 4.6
-    # 2 %: the book's level polar ignores L = W cos(gamma) - T sin(alpha) (JSBSIM-NOTES: -0.3 to -1.7 %)
+    # 2 %: the book's level polar ignores L = W cos(gamma) - T sin(alpha) (-0.3 to -1.7 % measured)
     assert p.rate_of_climb_mps == pytest.approx(roc_book, rel=0.02)
 
 
@@ -201,7 +201,7 @@ def test_cruise_at_constant_cl_follows_breguet(sentinel):
     assert f["sfc_per_m"] == pytest.approx(c_spec, rel=0.03)
     r_book = book.breguet_range_propeller(f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"],
                                           f["weight_start_n"], f["weight_end_n"])
-    # 1 %: Breguet with the as-flown averages of eta, c and L/D (JSBSIM-NOTES: -0.53 % at 8.7 h)
+    # 1 %: Breguet with the as-flown averages of eta, c and L/D (-0.53 % measured at 8.7 h)
     assert f["range_m"] == pytest.approx(r_book, rel=0.01)
     assert f["altitude_max_dev_m"] < 5.0
     # constant C_L: the airspeed falls with the square root of the weight

@@ -63,7 +63,7 @@ def write_tunnel(spec, root: Path) -> None:
 def new_fdm(root: Path, name: str, dt: float = DT) -> jsbsim.FGFDMExec:
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
-    fdm.set_dt(dt)  # before load (JSBSIM-NOTES trap 7)
+    fdm.set_dt(dt)  # before load: FCS components take the step when built
     fdm.set_aircraft_path(str(root))
     fdm.set_engine_path(str(root))
     fdm.set_systems_path(str(root))
@@ -72,7 +72,7 @@ def new_fdm(root: Path, name: str, dt: float = DT) -> jsbsim.FGFDMExec:
 
 
 class Tunnel:
-    """The stand at one altitude and wind speed, engine started (trap 2 order)."""
+    """The stand at one altitude and wind speed, engine started after run_ic."""
 
     def __init__(self, root: Path, spec, airspeed_mps: float, altitude_m: float = 0.0,
                  throttle: float = 0.5, dt: float = DT):

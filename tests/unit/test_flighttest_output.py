@@ -103,7 +103,7 @@ def test_runscript_xml_has_jsbsim_structure():
 def test_initialization_file_sets_the_path_angle_after_the_speed():
     root = ET.fromstring(initialization_xml("i", 1000.0, 100.0, 0.05, 0.785, 0.0, 0.0, 0.0, True).split("\n", 1)[1])
     tags = [c.tag for c in root]
-    assert tags.index("gamma") > tags.index("vt")  # JSBSIM-NOTES trap 5 (JSBSim reads them in its order anyway)
+    assert tags.index("gamma") > tags.index("vt")  # gamma after the airspeed, which resets it
     assert root.find("altitudeMSL").get("unit") == "FT" and float(root.find("altitudeMSL").text) == 1000.0
     assert root.find("latitude").get("type") == "geod"
     assert root.find("running").text == "-1"

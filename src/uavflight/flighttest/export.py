@@ -78,7 +78,8 @@ def _ic_sets(altitude_ft: Expr, vt_fps: Expr, gamma_rad: float) -> list[Set]:
 
 
 def _start_propulsion(electric: bool) -> list[Set]:
-    """As the maneuvers' trim starts the engine after run_ic (trap 2), with trim's throttle guess."""
+    """As the maneuvers' trim starts the engine after run_ic (RunIC re-initialises the engines),
+    with trim's throttle guess."""
     sets = [Set(THROTTLE_CMD, _k(THROTTLE_GUESS))]
     if electric:
         return [*sets, Set("systems/battery/hold", _k(1))]
@@ -110,7 +111,7 @@ def script_events(plan: FlightPlan) -> tuple[list[Event], dict[str, float]]:
     after_trim = [Set("systems/battery/hold", _k(0)), Set("systems/battery/reset", _k(1))] if electric else []
     ic = _ic_sets(_k(init.altitude_m / u.FOOT), _k(init.tas_mps / u.FOOT), math.radians(init.gamma_deg))
     if electric:
-        # trap 9: the propeller spins up at the initial condition, then trim re-initialises there
+        # FGElectric has no starter: the propeller spins up at the initial condition, then trim re-initialises there
         n = max(1, round(ELECTRIC_SPINUP_S / dt))
         events.append(Event("start and spin up", (at(0),), (*ic, *_start_propulsion(True), to(1)),
                             f"initial condition, throttle {THROTTLE_GUESS:g} for {n} steps"))

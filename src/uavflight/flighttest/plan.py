@@ -123,7 +123,7 @@ _LEVEL_THETA = Difference(Prop(THETA), Prop(GAMMA))  # the attitude of level fli
 
 
 def _autopilot_base() -> list[Set]:
-    """Wings level on heading (propeller torque rolls the aircraft, trap 10), yaw damper on."""
+    """Wings level on heading (propeller torque rolls the aircraft), yaw damper on."""
     return [Set("ap/wings-level-on", _k(1)), Set("ap/roll-cmd-rad", _k(0)), Set("ap/heading-hold-on", _k(1)),
             Set("ap/heading-cmd-rad", _k(HEADING_RAD)), Set("ap/yaw-damper-on", _k(1))]
 
