@@ -29,11 +29,12 @@ import time
 from pathlib import Path
 
 from uavflight import propulsion
-from uavflight.autopilot import PITCH_ALTITUDE, THROTTLE_AIRSPEED
-from uavflight.fdm import Session
-from uavflight.maneuvers import CRUISE_DT_S, _engage, _trimmed, cruise, cruise_lift_coefficient
+from uavflight.executor import open_session, trimmed_session
+from uavflight.jsbsim_xml.script import apply_sets
+from uavflight.maneuvers import CRUISE_DT_S, cruise, cruise_lift_coefficient, cruise_plan
 from uavflight.mission import run_mission
 from uavflight.model import Aircraft
+from uavflight.properties import LOCAL_PREFIX
 from uavflight.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,11 +48,17 @@ def bare_steps_per_s(ac: Aircraft, sim_s: float) -> float:
     """(a): trimmed in cruise with the in-JSBSim autopilot in the cruise's modes (the same model
     work as the maneuver), then a bare loop of FGFDMExec.run() at the cruise step."""
     alt, v = _cruise_condition(ac)
-    sess = Session(ac.root, ac.name, CRUISE_DT_S)
-    sess, t = _trimmed(ac, alt, v, 0.0, session=sess)
+    sess = open_session(ac, CRUISE_DT_S)
+    sess, t = trimmed_session(ac, alt, v, 0.0, session=sess)
     if not t.success:
         raise RuntimeError(t.message)
-    _engage(sess, t, PITCH_ALTITUDE, THROTTLE_AIRSPEED, altitude_m=alt, tas_mps=v, cl=cruise_lift_coefficient(ac))
+    plan = cruise_plan(ac, alt, v, cruise_lift_coefficient(ac), 0.0, sim_s)
+    local: dict[str, float] = {}  # the plan's own bookkeeping (its stage timer), outside JSBSim
+
+    def put(name: str, value: float) -> None:
+        (local if name.startswith(LOCAL_PREFIX) else sess)[name] = value
+
+    apply_sets(plan.programs[0].stages[0].sets, lambda name: sess[name], put)  # the cruise's modes
     n = round(sim_s / CRUISE_DT_S)
     run = sess.step  # JSBSim's own bound run(), no uavflight layer
     t0 = time.perf_counter()
@@ -77,7 +84,7 @@ def cold_generate_load_trim_s(spec_path: Path, workdir: Path) -> float:
     t0 = time.perf_counter()
     ac = Aircraft.generate(load_spec(spec_path), workdir)
     alt, v = _cruise_condition(ac)
-    _trimmed(ac, alt, v, 0.0)
+    trimmed_session(ac, alt, v, 0.0)
     return time.perf_counter() - t0
 
 

@@ -25,8 +25,15 @@ from pathlib import Path
 
 import numpy as np
 
-from . import units as u
 from .errors import SimulationError
+from .properties import (
+    GRADED_TEMPERATURE_BIAS_R,
+    STANDARD_CHANNELS,
+    TEMPERATURE_BIAS_R,
+    Channel,
+    initial_condition_values,
+    terrain_below_m,
+)
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # no banner or load chatter on stdout
 
@@ -35,52 +42,8 @@ import jsbsim
 JSBSIM_VERSION: str = jsbsim.__version__
 
 DEFAULT_DT_S = 1.0 / 120.0
-
-
-@dataclass(frozen=True)
-class Channel:
-    """One recorded quantity: its SI name (unit in the name), the JSBSim property and the factor
-    that turns the property's value into SI."""
-
-    name: str
-    prop: str
-    to_si: float = 1.0
-
-
-# The quantities uavflight reads from every generated aircraft, SI name -> property, factor.
-STANDARD_CHANNELS: tuple[Channel, ...] = (
-    Channel("time_s", "simulation/sim-time-sec"),
-    Channel("altitude_m", "position/h-sl-ft", u.FOOT),
-    Channel("tas_mps", "velocities/vt-fps", u.FOOT),
-    Channel("climb_rate_mps", "velocities/h-dot-fps", u.FOOT),
-    Channel("ground_speed_mps", "velocities/vg-fps", u.FOOT),
-    Channel("distance_m", "position/distance-from-start-mag-mt"),
-    Channel("alpha_rad", "aero/alpha-rad"),
-    Channel("beta_rad", "aero/beta-rad"),
-    Channel("gamma_rad", "flight-path/gamma-rad"),
-    Channel("theta_rad", "attitude/theta-rad"),
-    Channel("phi_rad", "attitude/phi-rad"),
-    Channel("psi_rad", "attitude/psi-rad"),
-    Channel("p_radps", "velocities/p-rad_sec"),
-    Channel("q_radps", "velocities/q-rad_sec"),
-    Channel("r_radps", "velocities/r-rad_sec"),
-    Channel("qbar_pa", "aero/qbar-psf", u.PSF),
-    Channel("density_kgm3", "atmosphere/rho-slugs_ft3", u.SLUG_PER_CUBIC_FOOT),
-    Channel("weight_n", "inertia/weight-lbs", u.POUND_FORCE),
-    Channel("mass_kg", "inertia/mass-slugs", u.SLUG),
-    Channel("lift_n", "forces/fwz-aero-lbs", u.POUND_FORCE),
-    Channel("drag_n", "forces/fwx-aero-lbs", u.POUND_FORCE),
-    Channel("thrust_n", "propulsion/engine/thrust-lbs", u.POUND_FORCE),
-    Channel("shaft_power_w", "propulsion/engine/power-hp", u.HORSEPOWER),
-    Channel("propeller_power_w", "propulsion/engine/propeller-power-ftlbps", u.FOOT_POUND_PER_SECOND),
-    Channel("advance_ratio", "propulsion/engine/advance-ratio"),
-    Channel("propeller_rpm", "propulsion/engine/propeller-rpm"),
-    Channel("fuel_kg", "propulsion/total-fuel-lbs", u.POUND_MASS),
-    Channel("throttle", "fcs/throttle-pos-norm"),
-    Channel("elevator_rad", "fcs/elevator-pos-rad"),
-    Channel("aileron_rad", "fcs/left-aileron-pos-rad"),
-    Channel("rudder_rad", "fcs/rudder-pos-rad"),
-)
+#: The initial conditions' terrain lies this far below a lower test altitude [m].
+TERRAIN_MARGIN_M = 300.0
 
 
 _UNTRIMMABLE = re.compile(r"Sorry, (\w+) doesn't appear to be trimmable")
@@ -107,7 +70,7 @@ class Console:
 
 #: Atmosphere settings a caller makes that JSBSim's reset_to_initial_conditions clears (the
 #: wind needs no keeping: the initial conditions set it, from ic/ properties).
-_KEPT_THROUGH_RESET = ("atmosphere/delta-T", "atmosphere/SL-graded-delta-T")
+_KEPT_THROUGH_RESET = (TEMPERATURE_BIAS_R, GRADED_TEMPERATURE_BIAS_R)
 _DONT_EXECUTE_RUN_IC = 2  # FGFDMExec::DONT_EXECUTE_RUN_IC, a ResetToInitialConditions mode flag
 
 
@@ -233,16 +196,10 @@ class Session:
         (``docs/jsbsim-behaviour.md``, "Initial conditions and trim").
         """
         if terrain_m is None:
-            terrain_m = min(altitude_m - 300.0, 0.0) if altitude_m < 300.0 else 0.0
-        self["ic/terrain-elevation-ft"] = terrain_m / u.FOOT
-        self["ic/lat-geod-rad"] = latitude_rad
-        self["ic/long-gc-rad"] = longitude_rad
-        self["ic/h-sl-ft"] = altitude_m / u.FOOT
-        self["ic/psi-true-rad"] = heading_rad
-        self["ic/vt-fps"] = tas_mps / u.FOOT
-        self["ic/gamma-rad"] = gamma_rad
-        self["ic/phi-rad"] = 0.0
-        self["ic/beta-rad"] = 0.0
+            terrain_m = terrain_below_m(altitude_m, TERRAIN_MARGIN_M)
+        for name, value in initial_condition_values(altitude_m, tas_mps, gamma_rad, heading_rad, terrain_m,
+                                                    latitude_rad, longitude_rad):
+            self[name] = value
 
     def run_ic(self) -> None:
         if not self._fdm.run_ic():

@@ -189,3 +189,46 @@ def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
         "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
         "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
     }
+
+
+def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, tas_mps: float) -> dict[str, float]:
+    """A climb to altitude's figures: the time to climb, interpolated to the target between the
+    samples either side of it (or to the end of the run, short of it), and the energy used up to
+    there [SI]; empty for fewer than two samples."""
+    if len(h) <= 1:
+        return {}
+    alt, time = h["altitude_m"], h["time_s"]
+    reached = alt >= to_altitude_m
+    j = int(np.argmax(reached)) if reached.any() else len(alt) - 1
+    t_climb = float(np.interp(to_altitude_m, alt[: j + 1], time[: j + 1]) - time[0]) if reached.any() \
+        else float(time[j] - time[0])
+    figures = {"time_to_climb_s": t_climb, "from_altitude_m": from_altitude_m,
+               "to_altitude_m": float(min(to_altitude_m, alt[j])), "tas_mps": tas_mps}
+    if "fuel_kg" in h:
+        figures["fuel_used_kg"] = float(h["fuel_kg"][0] - h["fuel_kg"][j])
+    if "battery_energy_used_j" in h:
+        figures["energy_used_j"] = float(h["battery_energy_used_j"][j] - h["battery_energy_used_j"][0])
+    return figures
+
+
+def glide_figures(h: TimeHistory, ratio_not_gliding: float = math.nan) -> dict[str, float]:
+    """A power-off glide's figures, averaged over the second half of the run once the path has
+    settled: glide ratio (``ratio_not_gliding`` when the aircraft does not sink), sink rate,
+    speed and the forces [SI]; empty for five samples or fewer."""
+    if len(h) <= 4:
+        return {}
+    t = h["time_s"]
+    half = t >= t[0] + 0.5 * (t[-1] - t[0])
+    sink = -float(np.mean(h["climb_rate_mps"][half]))
+    horizontal = float(np.mean(h["tas_mps"][half] * np.cos(h["gamma_rad"][half])))
+    return {
+        "glide_ratio": horizontal / sink if sink > 0 else ratio_not_gliding,
+        "sink_rate_mps": sink,
+        "tas_mps": float(np.mean(h["tas_mps"][half])),
+        "altitude_mean_m": float(np.mean(h["altitude_m"][half])),
+        "density_kgm3": float(np.mean(h["density_kgm3"][half])),
+        "lift_n": float(np.mean(h["lift_n"][half])),
+        "drag_n": float(np.mean(h["drag_n"][half])),
+        "thrust_n": float(np.mean(h["thrust_n"][half])),
+        "weight_n": float(np.mean(h["weight_n"][half])),
+    }

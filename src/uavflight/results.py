@@ -11,12 +11,16 @@ import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .aero import AeroModel
 from .predict import BookPrediction
 from .spec import AircraftSpec
+
+if TYPE_CHECKING:
+    from .plan import Plan
 
 #: Progress callback: (what, simulated seconds done, of how many).
 Progress = Callable[[str, float, float], None]
@@ -133,6 +137,8 @@ class FlightResult:
     history: TimeHistory
     figures: dict[str, float] = field(compare=False)
     trim: TrimResult | None = None
+    #: the plan that was flown (None for a result not flown from one), so it can be exported
+    plan: Plan | None = field(default=None, compare=False, repr=False)
 
     @property
     def ok(self) -> bool:

@@ -11,10 +11,9 @@ import numpy as np
 import pytest
 
 from uavflight import book
+from uavflight.executor import open_session, trimmed_session
 from uavflight.fdm import DEFAULT_DT_S
 from uavflight.maneuvers import (
-    _open,
-    _trimmed,
     climb,
     cruise,
     glide,
@@ -108,9 +107,10 @@ def test_a_reused_session_trims_after_failed_trims_far_above_v_max(sentinel):
     the trims after them in the same session (as every speed search does) must not inherit that
     engine state. Without the reset after a failed trim, 0.9 and 0.6 V_max failed here."""
     vmax = max_level_speed(sentinel, 0.0).max_level_speed_mps
-    sess = _open(sentinel, DEFAULT_DT_S)
+    sess = open_session(sentinel, DEFAULT_DT_S)
     fresh = trim(sentinel, 0.0, 0.6 * vmax)
-    statuses = {f: _trimmed(sentinel, 0.0, f * vmax, 0.0, session=sess)[1] for f in (0.5, 3.0, 2.0, 1.5, 0.9, 0.6)}
+    statuses = {f: trimmed_session(sentinel, 0.0, f * vmax, 0.0, session=sess)[1]
+                for f in (0.5, 3.0, 2.0, 1.5, 0.9, 0.6)}
     assert not statuses[3.0].success and not statuses[2.0].success
     assert statuses[0.9].success, statuses[0.9].message
     assert statuses[0.6].success, statuses[0.6].message
@@ -224,14 +224,20 @@ def test_electric_cruise_battery_energy_is_the_integral_of_drawn_power(electric)
 
 
 def test_departure_is_detected_and_reported(sentinel):
-    from uavflight.maneuvers import _Flight, _trimmed
+    from uavflight import properties
+    from uavflight.executor import fly_plan
+    from uavflight.jsbsim_xml.script import Const, Set
+    from uavflight.plan import InitialTrim, Plan, Program, Stage, time_is_up, timer
 
-    sess, t = _trimmed(sentinel, 1500.0, 30.0)
-    assert t.success
-    sess["fcs/elevator-cmd-norm"] = 1.0  # full nose-down elevator, no autopilot
-    status, message = _Flight(sess, sentinel, "dive", 0.1, None).fly(120.0)
-    assert status in ("departed", "ground")
-    assert "t =" in message
+    dt = 1.0 / 120.0
+    dive = Stage((Set(properties.ELEVATOR_CMD, Const(1.0)), timer(120.0, dt)),  # full nose-down, no autopilot
+                 (time_is_up("time_limit", "flew 120 s"),), 120.0)
+    plan = Plan("dive", InitialTrim(1500.0, 30.0), (Program("dive", "dive", 0, None, (dive,)),), dt, 0.1)
+    run = fly_plan(plan, sentinel)
+    assert run.initial_trim.success
+    flown = run.programs[0]
+    assert flown.status in ("departed", "ground")
+    assert "t =" in flown.message
 
 
 def test_cruise_at_constant_airspeed_holds_it(sentinel):

@@ -148,10 +148,20 @@ class Test:
 
 
 @dataclass(frozen=True)
-class AnyOf:
-    """Tests of which one must hold (``<condition logic="OR">``)."""
+class AllOf:
+    """Tests that must all hold (``<condition logic="AND">``), as one way an :class:`AnyOf` holds."""
 
     tests: tuple[Test, ...]
+
+    def holds(self, get: Getter) -> bool:
+        return all(t.holds(get) for t in self.tests)
+
+
+@dataclass(frozen=True)
+class AnyOf:
+    """Tests (or groups of tests) of which one must hold (``<condition logic="OR">``)."""
+
+    tests: tuple[Test | AllOf, ...]
 
     def holds(self, get: Getter) -> bool:
         return any(t.holds(get) for t in self.tests)
@@ -191,7 +201,13 @@ def _condition_xml(conditions: Sequence[Test | AnyOf], indent: str) -> str:
             lines.append(f"{indent}  {html.escape(c.line(), quote=False)}")
         else:
             lines.append(f'{indent}  <condition logic="OR">')
-            lines += [f"{indent}    {html.escape(t.line(), quote=False)}" for t in c.tests]
+            for t in c.tests:
+                if isinstance(t, AllOf):
+                    lines.append(f'{indent}    <condition logic="AND">')
+                    lines += [f"{indent}      {html.escape(a.line(), quote=False)}" for a in t.tests]
+                    lines.append(f"{indent}    </condition>")
+                else:
+                    lines.append(f"{indent}    {html.escape(t.line(), quote=False)}")
             lines.append(f"{indent}  </condition>")
     lines.append(f"{indent}</condition>")
     return "\n".join(lines)
@@ -284,6 +300,7 @@ def initialization_xml(name: str, altitude_ft: float, vt_fps: float, gamma_rad: 
 
 
 __all__ = [
+    "AllOf",
     "AnyOf",
     "Const",
     "Difference",
