@@ -94,7 +94,9 @@ def _aircraft(args: argparse.Namespace, out_dir: Path):
     from .model import Aircraft
     from .spec import load_spec
 
-    return Aircraft.generate(load_spec(args.spec), out_dir)
+    spec = load_spec(args.spec)
+    _export_dir(args)  # a bad --export is refused before anything is generated or flown
+    return Aircraft.generate(spec, out_dir)
 
 
 def _check_range(name: str, value: float | None, lo: float, hi: float, unit: str) -> None:
@@ -118,6 +120,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     # the main job climbs from sea level to the cruise altitude: it must be above sea level
     _check_range("--cruise-altitude-m", args.cruise_altitude_m, 100.0, 15000.0, "m")
     data = _validation_data(args, spec)
+    export_to = _export_dir(args)
     progress = _progress(args)
     try:
         result = run_mission(spec, out, MissionPlan(cruise_altitude_m=args.cruise_altitude_m), progress)
@@ -125,6 +128,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         progress.close()
     written = write_all(result, out, progress=progress)
     progress.close()
+    exported = _write_exports(result.flights, spec, result.aircraft_dir, export_to)
     validation = _validated(spec, data, out, written, result, progress)
     if args.json:
         doc = result.to_json()
@@ -141,6 +145,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         n_info = len(result.comparisons) - n_fail - n_pass
         print(f"\n{n_pass} passed, {n_fail} failed, {n_info} shown for information; wrote {out}/results.json, "
               f"{out}/report.md, {out}/index.html")
+        if exported:
+            print("\n".join(exported))
         if validation is not None:
             print("\n" + format_results([validation]))
             print(f"{_validation_count(validation)}; wrote {out}/validation.json")
@@ -195,14 +201,18 @@ def cmd_report(args: argparse.Namespace) -> int:
     _check_range("--cruise-altitude-m", args.cruise_altitude_m, 100.0, 15000.0, "m")
     out = Path(args.output)
     data = _validation_data(args, spec)
+    export_to = _export_dir(args)
     progress = _progress(args)
     try:
         result = run_mission(spec, out, MissionPlan(cruise_altitude_m=args.cruise_altitude_m), progress)
         paths = write_all(result, out, progress=progress)
     finally:
         progress.close()
+    exported = _write_exports(result.flights, spec, result.aircraft_dir, export_to)
     validation = _validated(spec, data, out, paths, result, progress)
     print(f"wrote {paths.get('index.html', out / 'index.html')}")
+    if exported:
+        print("\n".join(exported))
     if validation is not None:
         print(f"{_validation_count(validation)}; the missed ones are marked in the report")
     return EXIT_OK if result.passed and (validation is None or validation.passed) else EXIT_FAILED
@@ -247,13 +257,38 @@ def _flight_doc(r) -> dict:
     return {"maneuver": r.maneuver, "status": r.status, "message": r.message, "figures": r.figures}
 
 
-def _finish_flight(args: argparse.Namespace, r, out: Path | None) -> int:
+def _export_dir(args: argparse.Namespace) -> Path | None:
+    """``--export DIR``, checked before anything is flown: a directory or a path that can become one."""
+    target = getattr(args, "export", None)
+    if target is None:
+        return None
+    path = Path(target)
+    blocker = next((q for q in (path, *path.parents) if q.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        raise UavflightError(f"--export: {blocker} is not a directory; give a directory for the JSBSim scripts")
+    return path
+
+
+def _write_exports(flights: dict, spec, aircraft_root: Path, target: Path | None) -> list[str]:
+    """The flown flights as plain JSBSim scripts under ``target`` (``--export``), as printed lines."""
+    if target is None:
+        return []
+    from .export import export_flights
+
+    written = export_flights(flights, spec, aircraft_root, target)
+    return [f"  exported {e.script_xml} ({e.events} events); run: JSBSim --root={e.directory} "
+            f"--script={e.script_xml.name}" for e in written]
+
+
+def _finish_flight(args: argparse.Namespace, r, out: Path | None, ac=None) -> int:
     lines = [f"{r.maneuver}: {r.status}: {r.message}", *_figures_lines(r.figures)]
     if out is not None and len(r.history):
         from .report import write_histories_csv
 
         paths = write_histories_csv({r.maneuver: r}, out)
         lines.append(f"  wrote {', '.join(str(p) for p in paths)}")
+    if ac is not None:
+        lines += _write_exports({r.maneuver: r}, ac.spec, ac.root, _export_dir(args))
     _print_result(args, _flight_doc(r), lines)
     return EXIT_OK if r.ok else EXIT_FAILED
 
@@ -272,7 +307,7 @@ def cmd_climb(args: argparse.Namespace) -> int:
             r = climb(ac, args.from_altitude_m, args.to_altitude_m, v, progress=progress)
         finally:
             progress.close()
-        return _finish_flight(args, r, Path(args.output) if args.output else None)
+        return _finish_flight(args, r, Path(args.output) if args.output else None, ac)
 
 
 def cmd_cruise(args: argparse.Namespace) -> int:
@@ -294,7 +329,7 @@ def cmd_cruise(args: argparse.Namespace) -> int:
                            progress=progress)
         finally:
             progress.close()
-        return _finish_flight(args, r, Path(args.output) if args.output else None)
+        return _finish_flight(args, r, Path(args.output) if args.output else None, ac)
 
 
 def cmd_glide(args: argparse.Namespace) -> int:
@@ -305,7 +340,7 @@ def cmd_glide(args: argparse.Namespace) -> int:
     with _WorkDir(args) as out:
         ac = _aircraft(args, out)
         r = glide(ac, args.altitude_m, args.tas_mps)
-        return _finish_flight(args, r, Path(args.output) if args.output else None)
+        return _finish_flight(args, r, Path(args.output) if args.output else None, ac)
 
 
 def cmd_stall(args: argparse.Namespace) -> int:
@@ -315,7 +350,7 @@ def cmd_stall(args: argparse.Namespace) -> int:
     with _WorkDir(args) as out:
         ac = _aircraft(args, out)
         r = stall(ac, args.altitude_m)
-        return _finish_flight(args, r, Path(args.output) if args.output else None)
+        return _finish_flight(args, r, Path(args.output) if args.output else None, ac)
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -446,8 +481,12 @@ def _report_script(args: argparse.Namespace) -> int:
 # ----------------------------------------------------------------------------- parser
 
 
+EXPORT_HELP = "also write the flight as a plain JSBSim script (<flight>.xml, its aircraft) under DIR"
+
+
 def _flight_parser(sub, name: str, help_text: str, default_altitude_m: float | None, *, progress: bool,
-                   output_help: str = "write the aircraft and the segment's CSV here") -> argparse.ArgumentParser:
+                   output_help: str = "write the aircraft and the segment's CSV here",
+                   exportable: bool = True) -> argparse.ArgumentParser:
     """A single-flight subcommand with the options every one of them takes: the spec, ``-o``,
     ``--json``, ``--altitude-m`` (unless ``default_altitude_m`` is None) and ``-q`` for the long ones."""
     p = sub.add_parser(name, help=help_text)
@@ -459,6 +498,8 @@ def _flight_parser(sub, name: str, help_text: str, default_altitude_m: float | N
     p.add_argument("--json", action="store_true", help="print the result as JSON (SI, units named)")
     if progress:
         p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
+    if exportable:
+        p.add_argument("--export", metavar="DIR", help=EXPORT_HELP)
     return p
 
 
@@ -485,6 +526,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("spec", help="aircraft spec (YAML)")
     p.add_argument("-o", "--output", help="output directory (default uavflight-out/<name>)")
     p.add_argument("--cruise-altitude-m", type=float, default=1000.0, help="cruise and loiter altitude [m]")
+    p.add_argument("--export", metavar="DIR", help="also write the climb, cruise, loiter, glide and stall flown as "
+                   "plain JSBSim scripts (<flight>.xml, one copy of the aircraft) under DIR")
     p.add_argument("--json", action="store_true", help="print the results document as JSON")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     p.add_argument("--validate", action="store_true",
@@ -496,13 +539,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("spec", help="aircraft spec, or flight-test script (YAML)")
     p.add_argument("-o", "--output", required=True, help="directory for index.html, report.md, figures, results")
     p.add_argument("--cruise-altitude-m", type=float, default=1000.0, help="cruise and loiter altitude [m]")
+    p.add_argument("--export", metavar="DIR", help="also write the main job's flights as plain JSBSim scripts "
+                   "under DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     p.add_argument("--validate", action="store_true",
                    help="with a spec: also fly its published figures (tests/validation/data) as a report section")
     p.set_defaults(func=cmd_report)
 
     p = _flight_parser(sub, "trim", "trim in steady straight flight", 0.0, progress=False,
-                       output_help="keep the generated aircraft under this directory")
+                       output_help="keep the generated aircraft under this directory", exportable=False)
     p.add_argument("--tas-mps", type=float, required=True, help="true airspeed [m/s]")
     p.add_argument("--gamma-deg", type=float, default=0.0, help="flight-path angle [deg] (default 0)")
     p.set_defaults(func=cmd_trim)

@@ -312,7 +312,9 @@ class _Executor:
         report_every = max(limit_s / 50.0, 1.0)
         next_report = 0.0
         rec.sample()
-        k = 0
+        # samples on the session's own step grid (every n_sample steps from its start, as JSBSim's
+        # <output> writes its rows), so an exported script's rows fall on the same steps
+        k = round(t0 / sess.dt_s) % n_sample
         fired = None
         for j, stage in enumerate(prog.stages):
             apply_sets(stage.sets, props.get, props.put)

@@ -13,13 +13,14 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 from . import properties as p
 from . import units as u
-from .executor import HEADING_RAD, TEST_LATITUDE_RAD, THROTTLE_GUESS, open_session
-from .fdm import TERRAIN_MARGIN_M
+from .executor import HEADING_RAD, TEST_LATITUDE_RAD, THROTTLE_GUESS
+from .fdm import TERRAIN_MARGIN_M, Session
 from .jsbsim_xml.script import (
     AnyOf,
     Event,
@@ -30,9 +31,10 @@ from .jsbsim_xml.script import (
     initialization_xml,
     runscript_xml,
 )
-from .model import Aircraft
 from .plan import AUTOPILOT_OFF, ENERGY_SAVED, LOCAL_PROPERTIES, PHASE_PROP, STAGE_END_S, Plan, as_sets, k, timer
 from .propulsion_kinds import PropulsionKind, kind_of
+from .results import FlightResult
+from .spec import AircraftSpec
 
 
 @dataclass(frozen=True)
@@ -137,35 +139,36 @@ def write_text(path: Path, text: str) -> Path:
     return path
 
 
-def copy_aircraft(ac: Aircraft, out_dir: Path) -> Aircraft:
-    """The generated aircraft's directory copied under ``out_dir/aircraft/`` (JSBSim's root is
-    ``out_dir``), unless it is there already."""
-    target = Path(out_dir).resolve() / "aircraft"
-    if target != Path(ac.root).resolve():
-        shutil.copytree(Path(ac.root) / ac.name, target / ac.name, dirs_exist_ok=True)
-    return Aircraft(ac.spec, target, ac.aero, ac.geometry)
+def _copy_aircraft(name: str, aircraft_root: Path, out: Path) -> None:
+    """The generated aircraft's directory copied under ``out/aircraft/`` (JSBSim's root is
+    ``out``), unless it is there already."""
+    target = out / "aircraft"
+    if target != Path(aircraft_root).resolve():
+        shutil.copytree(Path(aircraft_root) / name, target / name, dirs_exist_ok=True)
 
 
-def export_plan(plan: Plan, ac: Aircraft, out_dir: str | Path, description: str) -> ExportedScript:
+def export_plan(plan: Plan, spec: AircraftSpec, aircraft_root: str | Path, out_dir: str | Path,
+                description: str) -> ExportedScript:
     """Write ``plan`` as a plain JSBSim run rooted at ``out_dir``: ``<plan name>.xml`` (the
-    ``<runscript>``), the aircraft under ``aircraft/<model>/`` (copied there if generated
-    elsewhere) with the initialisation file ``<plan name>-init.xml`` beside it, and an
-    ``<output type="CSV">`` of the recorded properties, one row every ``plan.sample_s``.
+    ``<runscript>``), the aircraft generated under ``aircraft_root`` (copied to
+    ``out_dir/aircraft/<model>/`` when it is elsewhere) with the initialisation file
+    ``<plan name>-init.xml`` beside it, and an ``<output type="CSV">`` of the recorded
+    properties, one row every ``plan.sample_s`` (on the steps the executor samples).
 
     ``JSBSim --root=out_dir --script=<name>.xml`` or ``FGFDMExec(out_dir).load_script("<name>.xml")``
     then flies the flight :func:`uavflight.executor.fly_plan` flies.
     """
     out = Path(out_dir).resolve()
-    ac = copy_aircraft(ac, out)
-    kind = kind_of(ac.spec)
+    _copy_aircraft(spec.name, Path(aircraft_root).resolve(), out)
+    kind = kind_of(spec)
     events, local = plan_events(plan, kind)
-    model, name, init = ac.name, plan.name, plan.initial
+    model, name, init = spec.name, plan.name, plan.initial
     init_name = f"{name}-init"
     init_path = write_text(out / "aircraft" / model / f"{init_name}.xml", initialization_xml(
         init_name, init.altitude_m / u.FOOT, init.tas_mps / u.FOOT, init.gamma_rad, TEST_LATITUDE_RAD, 0.0,
         HEADING_RAD, p.terrain_below_m(init.altitude_m, TERRAIN_MARGIN_M) / u.FOOT,
         engines_running=kind.spinup_s == 0))
-    sess = open_session(ac, plan.dt_s)  # which recorded properties this model has
+    sess = Session(out / "aircraft", model, plan.dt_s)  # which recorded properties this model has
     # JSBSim binds <output> properties before it declares the script's own, so those cannot be logged
     props = tuple(c.prop for c in (*p.STANDARD_CHANNELS, *kind.channels) if sess.has(c.prop))
     csv_name = f"{name}.csv"
@@ -188,3 +191,16 @@ def export_plan(plan: Plan, ac: Aircraft, out_dir: str | Path, description: str)
     script_path = write_text(out / f"{name}.xml", xml)
     return ExportedScript(out, script_path, init_path, out / "aircraft" / model / f"{model}.xml", csv_name,
                           len(events))
+
+
+def export_flights(flights: Mapping[str, FlightResult], spec: AircraftSpec, aircraft_root: str | Path,
+                   out_dir: str | Path) -> list[ExportedScript]:
+    """Every flight that was flown from a plan (the main job's climb, cruise, loiter, glide and
+    stall) as a plain JSBSim script in ``out_dir``, all sharing one copy of the aircraft."""
+    written = []
+    for key, flight in flights.items():
+        if flight.plan is None or not len(flight.history):  # not flown (a loiter that is the cruise)
+            continue
+        written.append(export_plan(flight.plan, spec, aircraft_root, out_dir,
+                                   f"uavflight's {key} of {spec.name!r} ({flight.message})"))
+    return written

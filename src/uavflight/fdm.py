@@ -29,6 +29,7 @@ from .errors import SimulationError
 from .properties import (
     GRADED_TEMPERATURE_BIAS_R,
     STANDARD_CHANNELS,
+    TANK_CONTENTS_LBS,
     TEMPERATURE_BIAS_R,
     Channel,
     initial_condition_values,
@@ -256,8 +257,8 @@ class Session:
 
     def _tank_contents(self) -> tuple[str, ...]:
         props = []
-        while self.has(f"propulsion/tank[{len(props)}]/contents-lbs"):
-            props.append(f"propulsion/tank[{len(props)}]/contents-lbs")
+        while self.has(TANK_CONTENTS_LBS.format(len(props))):
+            props.append(TANK_CONTENTS_LBS.format(len(props)))
         return tuple(props)
 
     def set_dt(self, dt_s: float) -> None:

@@ -39,6 +39,7 @@ SHAFT_POWER_HP = "propulsion/engine/power-hp"
 ADVANCE_RATIO = "propulsion/engine/advance-ratio"
 PROPELLER_RPM = "propulsion/engine/propeller-rpm"
 TOTAL_FUEL_LBS = "propulsion/total-fuel-lbs"
+TANK_CONTENTS_LBS = "propulsion/tank[{}]/contents-lbs"  # .format(tank index)
 
 # ------------------------------------------------------------------ atmosphere
 DENSITY_SLUGFT3 = "atmosphere/rho-slugs_ft3"

@@ -31,7 +31,7 @@ def export_jsbsim_script(script: FlightTestScript, out_dir: str | Path) -> Expor
     plan = plan_flight(script, ac)
     description = (f"uavflight flight-test script {script.name!r} ({script.source_path}), aircraft generated "
                    f"from {script.aircraft_path},")
-    return export_plan(plan.plan, ac, out, description)
+    return export_plan(plan.plan, ac.spec, ac.root, out, description)
 
 
 __all__ = ["ExportedScript", "export_jsbsim_script", "script_events"]
