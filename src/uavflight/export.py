@@ -10,6 +10,7 @@ properties at the same steps, so the exported run and uavflight's are one progra
 
 from __future__ import annotations
 
+import csv
 import os
 import shutil
 import tempfile
@@ -17,10 +18,12 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from . import properties as p
 from . import units as u
 from .executor import HEADING_RAD, TEST_LATITUDE_RAD, THROTTLE_GUESS
-from .fdm import TERRAIN_MARGIN_M, Session
+from .fdm import TERRAIN_MARGIN_M, Session, run_jsbsim_script
 from .jsbsim_xml.script import (
     AnyOf,
     Event,
@@ -204,3 +207,18 @@ def export_flights(flights: Mapping[str, FlightResult], spec: AircraftSpec, airc
         written.append(export_plan(flight.plan, spec, aircraft_root, out_dir,
                                    f"uavflight's {key} of {spec.name!r} ({flight.message})"))
     return written
+
+
+def read_output_csv(path: str | Path) -> dict[str, np.ndarray]:
+    """A JSBSim CSV output as columns keyed by property name (JSBSim's units)."""
+    with Path(path).open(newline="") as fh:
+        rows = list(csv.reader(fh))
+    header = [h.strip().removeprefix("/fdm/jsbsim/") for h in rows[0]]
+    data = np.array([[float(x) for x in row] for row in rows[1:]])
+    return {h: data[:, i] for i, h in enumerate(header)}
+
+
+def fly_exported(exported: ExportedScript) -> tuple[float, dict[str, np.ndarray]]:
+    """Fly an exported script in plain JSBSim: the time it ended at [s], and its CSV columns."""
+    end_s = run_jsbsim_script(exported.directory, exported.script_xml.name)
+    return end_s, read_output_csv(exported.directory / exported.output_csv)

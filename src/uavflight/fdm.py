@@ -317,3 +317,26 @@ class Recorder:
 def finite(values: Iterable[float]) -> bool:
     """True when every value is finite (NaN detection for a run's state)."""
     return all(math.isfinite(v) for v in values)
+
+
+def run_jsbsim_script(root: str | Path, script: str, max_steps: int = 10**8) -> float:
+    """Fly a JSBSim ``<runscript>`` in plain JSBSim (no uavflight in the loop) until it ends;
+    returns the simulated time it ended at [s].
+
+    Raises
+    ------
+    SimulationError
+        When JSBSim cannot load the script, or it has not ended after ``max_steps`` steps.
+    """
+    fdm = jsbsim.FGFDMExec(str(Path(root).resolve()))
+    fdm.set_debug_level(0)
+    with captured_console() as console:
+        loaded = fdm.load_script(script)
+    if not loaded:
+        raise SimulationError(f"JSBSim could not load the script {script!r} under {root}:\n{console.read().strip()}")
+    fdm.run_ic()
+    run = fdm.run
+    for _ in range(max_steps):
+        if not run():
+            return fdm.get_sim_time()
+    raise SimulationError(f"the script {script!r} had not ended after {max_steps} steps")

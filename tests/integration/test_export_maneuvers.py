@@ -9,16 +9,14 @@ A piston and an electric aircraft: the electric's trim needs a spin-up and its b
 is held and reset around it, which the script does with events.
 """
 
-import csv
 from pathlib import Path
 
-import jsbsim
 import numpy as np
 import pytest
 
 from uavflight import maneuvers
 from uavflight import units as u
-from uavflight.export import export_flights
+from uavflight.export import export_flights, fly_exported
 from uavflight.model import Aircraft
 from uavflight.results import FlightResult, TimeHistory
 from uavflight.spec import load_spec
@@ -28,13 +26,6 @@ ROOT = Path(__file__).resolve().parents[2]
 # digits. Measured: 0 to 2e-9 m and 5e-11 m/s; 1 um and 1 um/s leave room only for the last digit
 # of a printed number.
 EXACT_M, EXACT_MPS = 1e-6, 1e-6
-
-
-def _read_csv(path: Path) -> dict[str, np.ndarray]:
-    rows = list(csv.reader(path.open()))
-    header = [h.strip().removeprefix("/fdm/jsbsim/") for h in rows[0]]
-    data = np.array([[float(x) for x in row] for row in rows[1:]])
-    return {h: data[:, i] for i, h in enumerate(header)}
 
 
 def _flights(ac: Aircraft) -> dict:
@@ -58,24 +49,12 @@ def exported(request, tmp_path_factory):
     return flights, scripts
 
 
-def _fly_exported(script) -> tuple[float, dict[str, np.ndarray]]:
-    fdm = jsbsim.FGFDMExec(str(script.directory))
-    fdm.set_debug_level(0)
-    assert fdm.load_script(script.script_xml.name)
-    fdm.run_ic()
-    steps = 0
-    while fdm.run():
-        steps += 1
-        assert steps < 10**6, "the exported script did not end"
-    return fdm.get_sim_time(), _read_csv(script.directory / script.output_csv)
-
-
 @pytest.mark.parametrize("name", ["climb", "cruise", "loiter", "glide", "stall"])
 def test_an_exported_maneuver_flies_uavflights_trajectory(exported, name):
     flights, scripts = exported
     flight = flights[name]
     assert flight.plan is not None and len(flight.history) > 10, flight.message
-    end_time, rows = _fly_exported(scripts[name])
+    end_time, rows = fly_exported(scripts[name])
     t, h, v = flight.history["time_s"], flight.history["altitude_m"], flight.history["tas_mps"]
     tj = rows["simulation/sim-time-sec"]
     hj, vj = rows["position/h-sl-ft"] * u.FOOT, rows["velocities/vt-fps"] * u.FOOT

@@ -8,7 +8,6 @@ with every segment kind in the flight, for a piston and an electric aircraft (wh
 needs a propeller spin-up and whose battery counter the trims hold and reset).
 """
 
-import csv
 import itertools
 import math
 import os
@@ -17,11 +16,11 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-import jsbsim
 import numpy as np
 import pytest
 
 from uavflight import units as u
+from uavflight.export import fly_exported
 from uavflight.flighttest import SEGMENT_KINDS, export_jsbsim_script, load_script, run_script
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -73,13 +72,6 @@ EXACT_M, EXACT_MPS = 1e-6, 1e-6
 AFTER_TRIM_M, AFTER_TRIM_MPS = 0.01, 0.003
 
 
-def read_jsbsim_csv(path: Path) -> dict[str, np.ndarray]:
-    rows = list(csv.reader(path.open()))
-    header = [h.strip().removeprefix("/fdm/jsbsim/") for h in rows[0]]
-    data = np.array([[float(x) for x in row] for row in rows[1:]])
-    return {h: data[:, i] for i, h in enumerate(header)}
-
-
 @pytest.fixture(scope="module", params=sorted(SCRIPTS))
 def both_runs(request, tmp_path_factory):
     tmp = tmp_path_factory.mktemp(f"export-{request.param}")
@@ -88,15 +80,8 @@ def both_runs(request, tmp_path_factory):
     script = load_script(path)
     exported = export_jsbsim_script(script, tmp / "jsbsim")
     own = run_script(script, tmp / "uavflight")
-    fdm = jsbsim.FGFDMExec(str(exported.directory))
-    fdm.set_debug_level(0)
-    assert fdm.load_script(exported.script_xml.name)
-    fdm.run_ic()
-    steps = 0
-    while fdm.run():
-        steps += 1
-        assert steps < 10**6, "the exported script did not end"
-    return script, exported, own, fdm.get_sim_time(), read_jsbsim_csv(exported.directory / exported.output_csv)
+    end_time, rows = fly_exported(exported)
+    return script, exported, own, end_time, rows
 
 
 def test_the_export_is_a_self_contained_jsbsim_run(both_runs):

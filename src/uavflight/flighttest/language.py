@@ -21,21 +21,10 @@ DEFAULT_CLIMB_MAX_S = 1800.0
 DEFAULT_GLIDE_MAX_S = 1800.0
 DEFAULT_STALL_MAX_S = 180.0
 DEFAULT_RESERVE_MAX_S = 48 * u.HOUR
-#: Propeller spin-up before the first trim of an electric aircraft (FGElectric starts at 0 rpm), as in
-#: every maneuver's trim; a trim later in the flight needs none (the propeller turns): one step.
-ELECTRIC_SPINUP_S = 2.0
-MID_FLIGHT_SPINUP_S = 0.0
-THROTTLE_GUESS = 0.5  # trim's starting throttle (maneuvers' default)
 #: Height a stall entry typically loses before it ends: 7-42 m at 1,000 m on the bundled aircraft
 #: (maneuvers.stall). The planned altitudes after a stall assume it; the entry gives up only after
 #: losing maneuvers.STALL_HEIGHT_ALLOWANCE_M [m].
 STALL_PLANNED_LOSS_M = 50.0
-DEPARTED_ANGLE_RAD = 60.0 * u.DEGREE
-STALLED_PAST_RAD = 12.0 * u.DEGREE  # alpha this far past C_Lmax outside a stall segment: departed
-HEADING_RAD = 0.0  # every initial condition heads north; the heading hold keeps it
-#: The initial conditions' terrain: below the test altitude (with terrain at 0 the gear touches
-#: at sea level and trim fails), as Session sets it.
-TERRAIN_MARGIN_M = 300.0
 
 
 @dataclass(frozen=True)
