@@ -1,10 +1,11 @@
 """The one module that imports jsbsim: a session on a generated aircraft, and the unit boundary.
 
 JSBSim works in feet, slugs, pounds and degrees; everything that crosses this module's edge is
-SI. Two JSBSim traps are closed here (``shared/JSBSIM-NOTES.md`` 1): reading an unknown property
-raises, and *setting* one would silently create it, so :class:`Session` refuses to set a property
-that does not exist; ``load_model`` and ``run_ic`` return False instead of raising, so they are
-checked and turned into :class:`~uavflight.errors.SimulationError` with context.
+SI. Two JSBSim behaviours are closed here (``docs/jsbsim-behaviour.md``, "Properties and
+loading"): reading an unknown property raises, and *setting* one would silently create it, so
+:class:`Session` refuses to set a property that does not exist; ``load_model`` and ``run_ic``
+return False instead of raising, so they are checked and turned into
+:class:`~uavflight.errors.SimulationError` with context.
 """
 
 from __future__ import annotations
@@ -24,8 +25,16 @@ from pathlib import Path
 
 import numpy as np
 
-from . import units as u
 from .errors import SimulationError
+from .properties import (
+    GRADED_TEMPERATURE_BIAS_R,
+    STANDARD_CHANNELS,
+    TANK_CONTENTS_LBS,
+    TEMPERATURE_BIAS_R,
+    Channel,
+    initial_condition_values,
+    terrain_below_m,
+)
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # no banner or load chatter on stdout
 
@@ -34,52 +43,8 @@ import jsbsim
 JSBSIM_VERSION: str = jsbsim.__version__
 
 DEFAULT_DT_S = 1.0 / 120.0
-
-
-@dataclass(frozen=True)
-class Channel:
-    """One recorded quantity: its SI name (unit in the name), the JSBSim property and the factor
-    that turns the property's value into SI."""
-
-    name: str
-    prop: str
-    to_si: float = 1.0
-
-
-# The quantities uavflight reads from every generated aircraft, SI name -> property, factor.
-STANDARD_CHANNELS: tuple[Channel, ...] = (
-    Channel("time_s", "simulation/sim-time-sec"),
-    Channel("altitude_m", "position/h-sl-ft", u.FOOT),
-    Channel("tas_mps", "velocities/vt-fps", u.FOOT),
-    Channel("climb_rate_mps", "velocities/h-dot-fps", u.FOOT),
-    Channel("ground_speed_mps", "velocities/vg-fps", u.FOOT),
-    Channel("distance_m", "position/distance-from-start-mag-mt"),
-    Channel("alpha_rad", "aero/alpha-rad"),
-    Channel("beta_rad", "aero/beta-rad"),
-    Channel("gamma_rad", "flight-path/gamma-rad"),
-    Channel("theta_rad", "attitude/theta-rad"),
-    Channel("phi_rad", "attitude/phi-rad"),
-    Channel("psi_rad", "attitude/psi-rad"),
-    Channel("p_radps", "velocities/p-rad_sec"),
-    Channel("q_radps", "velocities/q-rad_sec"),
-    Channel("r_radps", "velocities/r-rad_sec"),
-    Channel("qbar_pa", "aero/qbar-psf", u.PSF),
-    Channel("density_kgm3", "atmosphere/rho-slugs_ft3", u.SLUG_PER_CUBIC_FOOT),
-    Channel("weight_n", "inertia/weight-lbs", u.POUND_FORCE),
-    Channel("mass_kg", "inertia/mass-slugs", u.SLUG),
-    Channel("lift_n", "forces/fwz-aero-lbs", u.POUND_FORCE),
-    Channel("drag_n", "forces/fwx-aero-lbs", u.POUND_FORCE),
-    Channel("thrust_n", "propulsion/engine/thrust-lbs", u.POUND_FORCE),
-    Channel("shaft_power_w", "propulsion/engine/power-hp", u.HORSEPOWER),
-    Channel("propeller_power_w", "propulsion/engine/propeller-power-ftlbps", u.FOOT_POUND_PER_SECOND),
-    Channel("advance_ratio", "propulsion/engine/advance-ratio"),
-    Channel("propeller_rpm", "propulsion/engine/propeller-rpm"),
-    Channel("fuel_kg", "propulsion/total-fuel-lbs", u.POUND_MASS),
-    Channel("throttle", "fcs/throttle-pos-norm"),
-    Channel("elevator_rad", "fcs/elevator-pos-rad"),
-    Channel("aileron_rad", "fcs/left-aileron-pos-rad"),
-    Channel("rudder_rad", "fcs/rudder-pos-rad"),
-)
+#: The initial conditions' terrain lies this far below a lower test altitude [m].
+TERRAIN_MARGIN_M = 300.0
 
 
 _UNTRIMMABLE = re.compile(r"Sorry, (\w+) doesn't appear to be trimmable")
@@ -106,7 +71,7 @@ class Console:
 
 #: Atmosphere settings a caller makes that JSBSim's reset_to_initial_conditions clears (the
 #: wind needs no keeping: the initial conditions set it, from ic/ properties).
-_KEPT_THROUGH_RESET = ("atmosphere/delta-T", "atmosphere/SL-graded-delta-T")
+_KEPT_THROUGH_RESET = (TEMPERATURE_BIAS_R, GRADED_TEMPERATURE_BIAS_R)
 _DONT_EXECUTE_RUN_IC = 2  # FGFDMExec::DONT_EXECUTE_RUN_IC, a ResetToInitialConditions mode flag
 
 
@@ -154,7 +119,7 @@ class Session:
         The aircraft's name.
     dt_s
         Integration step [s]. Fixed before the model loads, because JSBSim's integrators,
-        filters and actuators capture it at load time (JSBSIM-NOTES trap 7).
+        filters and actuators capture it at load time (``FGFCSComponent.cpp``).
     """
 
     def __init__(self, aircraft_root: str | Path, model: str, dt_s: float = DEFAULT_DT_S):
@@ -227,20 +192,15 @@ class Session:
     ) -> None:
         """Set the initial state for the next :meth:`run_ic`.
 
-        The terrain goes below the test altitude (trap 12: with terrain at 0 the gear touches at
-        sea level and trim fails), and the flight-path angle after the airspeed (trap 5).
+        The terrain goes below the test altitude (with terrain at 0 the gear touches at sea level
+        and trim fails), and the flight-path angle after the airspeed, which would reset it
+        (``docs/jsbsim-behaviour.md``, "Initial conditions and trim").
         """
         if terrain_m is None:
-            terrain_m = min(altitude_m - 300.0, 0.0) if altitude_m < 300.0 else 0.0
-        self["ic/terrain-elevation-ft"] = terrain_m / u.FOOT
-        self["ic/lat-geod-rad"] = latitude_rad
-        self["ic/long-gc-rad"] = longitude_rad
-        self["ic/h-sl-ft"] = altitude_m / u.FOOT
-        self["ic/psi-true-rad"] = heading_rad
-        self["ic/vt-fps"] = tas_mps / u.FOOT
-        self["ic/gamma-rad"] = gamma_rad
-        self["ic/phi-rad"] = 0.0
-        self["ic/beta-rad"] = 0.0
+            terrain_m = terrain_below_m(altitude_m, TERRAIN_MARGIN_M)
+        for name, value in initial_condition_values(altitude_m, tas_mps, gamma_rad, heading_rad, terrain_m,
+                                                    latitude_rad, longitude_rad):
+            self[name] = value
 
     def run_ic(self) -> None:
         if not self._fdm.run_ic():
@@ -297,8 +257,8 @@ class Session:
 
     def _tank_contents(self) -> tuple[str, ...]:
         props = []
-        while self.has(f"propulsion/tank[{len(props)}]/contents-lbs"):
-            props.append(f"propulsion/tank[{len(props)}]/contents-lbs")
+        while self.has(TANK_CONTENTS_LBS.format(len(props))):
+            props.append(TANK_CONTENTS_LBS.format(len(props)))
         return tuple(props)
 
     def set_dt(self, dt_s: float) -> None:
@@ -357,3 +317,26 @@ class Recorder:
 def finite(values: Iterable[float]) -> bool:
     """True when every value is finite (NaN detection for a run's state)."""
     return all(math.isfinite(v) for v in values)
+
+
+def run_jsbsim_script(root: str | Path, script: str, max_steps: int = 10**8) -> float:
+    """Fly a JSBSim ``<runscript>`` in plain JSBSim (no uavflight in the loop) until it ends;
+    returns the simulated time it ended at [s].
+
+    Raises
+    ------
+    SimulationError
+        When JSBSim cannot load the script, or it has not ended after ``max_steps`` steps.
+    """
+    fdm = jsbsim.FGFDMExec(str(Path(root).resolve()))
+    fdm.set_debug_level(0)
+    with captured_console() as console:
+        loaded = fdm.load_script(script)
+    if not loaded:
+        raise SimulationError(f"JSBSim could not load the script {script!r} under {root}:\n{console.read().strip()}")
+    fdm.run_ic()
+    run = fdm.run
+    for _ in range(max_steps):
+        if not run():
+            return fdm.get_sim_time()
+    raise SimulationError(f"the script {script!r} had not ended after {max_steps} steps")
