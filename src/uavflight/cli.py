@@ -354,7 +354,7 @@ def cmd_stall(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    """Fly the published figures of real aircraft (tests/validation/data) and compare."""
+    """Fly the published figures of real aircraft (the bundled validation data) and compare."""
     from .report import write_validation_report
     from .spec import load_spec
     from .validate import bundled_validations, find_data_file, format_results, validate
@@ -367,7 +367,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     else:
         pairs = bundled_validations()
         if not pairs:
-            raise UavflightError("no validation data found (tests/validation/data with specs in aircraft/): "
+            raise UavflightError("no validation data found (the bundled data in uavflight/data/validation, or $UAVFLIGHT_VALIDATION_PATH): "
                                  "run from the source tree or name a SPEC")
     progress = _progress(args)
     results = []
@@ -532,7 +532,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     p.add_argument("--validate", action="store_true",
                    help="also fly the published figures of the spec's validation data file "
-                        "(tests/validation/data) and add them to the report; exit 1 if one misses its target")
+                        "(its validation data file) and add them to the report; exit 1 if one misses its target")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("report", help="fly the main job and write the plotted report (index.html, report.md)")
@@ -543,7 +543,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "under DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     p.add_argument("--validate", action="store_true",
-                   help="with a spec: also fly its published figures (tests/validation/data) as a report section")
+                   help="with a spec: also fly its published figures (its validation data file) as a report section")
     p.set_defaults(func=cmd_report)
 
     p = _flight_parser(sub, "trim", "trim in steady straight flight", 0.0, progress=False,
@@ -576,7 +576,7 @@ def build_parser() -> argparse.ArgumentParser:
                        1000.0, progress=False)
     p.set_defaults(func=cmd_stall)
 
-    p = sub.add_parser("validate", help="fly the published figures of real aircraft and compare (issue 6)")
+    p = sub.add_parser("validate", help="fly the published figures of real aircraft and compare")
     p.add_argument("spec", nargs="*", help="aircraft spec(s) (default: every spec with a validation data file)")
     p.add_argument("--data", help="validation data file for the one SPEC (default: found by its 'aircraft:' key)")
     p.add_argument("-o", "--output", help="write validation.json, validation.md, validation.html and the aircraft here")
