@@ -367,8 +367,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
     else:
         pairs = bundled_validations()
         if not pairs:
-            raise UavflightError("no validation data found (the bundled data in uavflight/data/validation, or $UAVFLIGHT_VALIDATION_PATH): "
-                                 "run from the source tree or name a SPEC")
+            raise UavflightError("no validation data found (the bundled uavflight/data/validation, or the "
+                                 "directories in $UAVFLIGHT_VALIDATION_PATH): name a SPEC and its --data")
     progress = _progress(args)
     results = []
     with _WorkDir(args) as work:
