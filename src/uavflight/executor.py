@@ -23,7 +23,7 @@ from . import properties as p
 from . import units as u
 from .atmosphere import density
 from .fdm import DEFAULT_DT_S, Recorder, Session
-from .jsbsim_xml.script import AllOf, Const, Test, apply_sets, evaluate
+from .jsbsim_xml.script import AllOf, Const, Prop, Test, apply_sets, evaluate
 from .model import Aircraft
 from .plan import AUTOPILOT_OFF, Plan, Program
 from .propulsion_kinds import PropulsionKind, kind_of
@@ -213,10 +213,7 @@ class FlownPlan:
     programs: tuple[FlownProgram, ...]
 
 
-_OPS: dict[str, Callable[[float, float], bool]] = {
-    "ge": lambda a, b: a >= b, "le": lambda a, b: a <= b, "gt": lambda a, b: a > b,
-    "lt": lambda a, b: a < b, "eq": lambda a, b: a == b, "ne": lambda a, b: a != b,
-}
+_OPERATORS = {"ge": ">=", "le": "<=", "gt": ">", "lt": "<", "eq": "==", "ne": "!="}
 
 
 class _Properties:
@@ -241,16 +238,46 @@ class _Properties:
             return lambda: local[name]
         return self.sess.node(name).get_double_value
 
-    def test(self, t: Test | AllOf) -> Callable[[], bool]:
-        if isinstance(t, AllOf):
-            parts = [self.test(x) for x in t.tests]
-            return lambda: all(f() for f in parts)
-        left, op = self.reader(t.prop), _OPS[t.op]
-        if isinstance(t.value, Const):
-            value = t.value.value
-            return lambda: op(left(), value)
-        right = self.reader(t.value.name)
-        return lambda: op(left(), right())
+    def stepper(self, ends: tuple, run: Callable[[], object]
+                ) -> tuple[Callable[[], int], Callable[[int], tuple[int, int]]]:
+        """Two functions for a stage's ``ends``: ``now()``, the index of the first end test that
+        holds (-1: none), and ``step(n)``, which steps JSBSim up to ``n`` times, testing the ends
+        after every step, and returns (steps taken, index of the end test that held, or -1).
+
+        The plan's own properties are fixed within a stage (only a stage's sets change them), so
+        they enter as constants; JSBSim's are read through their cached nodes. The loop is
+        compiled once per stage from the tests (indices and comparison operators only), so the
+        per-step cost is a node read and a comparison per test, not a Python call chain.
+        """
+        names: dict[str, object] = {"run": run}
+        conditions: list[str] = []
+
+        def operand(value, tag: str) -> str:
+            if isinstance(value, Const):
+                names[tag] = value.value
+                return tag
+            if value.name.startswith(p.LOCAL_PREFIX):
+                names[tag] = self.local[value.name]
+                return tag
+            names[tag] = self.sess.node(value.name).get_double_value
+            return f"{tag}()"
+
+        def clause(t: Test, tag: str) -> str:
+            left = operand(Prop(t.prop), f"{tag}l")
+            return f"{left} {_OPERATORS[t.op]} {operand(t.value, f'{tag}r')}"
+
+        for j, e in enumerate(ends):
+            tests = e.test.tests if isinstance(e.test, AllOf) else (e.test,)
+            conditions.append(" and ".join(clause(t, f"t{j}_{i}") for i, t in enumerate(tests)))
+        lines = ["def now():"]
+        for j, cond in enumerate(conditions):
+            lines += [f"    if {cond}:", f"        return {j}"]
+        lines += ["    return -1", "def step(n):", "    for i in range(n):", "        run()"]
+        for j, cond in enumerate(conditions):
+            lines += [f"        if {cond}:", f"            return i + 1, {j}"]
+        lines.append("    return n, -1")
+        exec(compile("\n".join(lines), "<uavflight stage ends>", "exec"), names)
+        return names["now"], names["step"]  # type: ignore[return-value]
 
 
 def _not_flown(prog: Program, why: str) -> FlownProgram:
@@ -318,16 +345,15 @@ class _Executor:
         fired = None
         for j, stage in enumerate(prog.stages):
             apply_sets(stage.sets, props.get, props.put)
-            ends = [(e, props.test(e.test)) for e in stage.ends]
-            fired = next((e for e, t in ends if t()), None)
             last = j == len(prog.stages) - 1
+            now, step = props.stepper(stage.ends, run)
+            which = now()  # a stage may be over as it starts
+            fired = stage.ends[which] if which >= 0 else None
             while fired is None:
-                run()
-                k += 1
-                for e, t in ends:
-                    if t():
-                        fired = e
-                        break
+                taken, which = step(n_sample - k % n_sample)
+                k += taken
+                if which >= 0:
+                    fired = stage.ends[which]
                 ends_program = fired is not None and (last or fired.status != "ok")
                 if k % n_sample == 0 and not ends_program:  # the program's last sample is taken below
                     elapsed = sess.sim_time_s - t0
