@@ -5,8 +5,8 @@ Every quantity is set beside two predictions:
 * ``book_spec``: the book with the spec's own constants (eta, rated power with Gagg-Ferrar lapse,
   c, take-off weight) - what the designer would have predicted;
 * ``book_as_flown``: the same equation with the eta, shaft power, c, weights and density that
-  JSBSim actually flew - the physics check. Its tolerance is the one a feasibility study reached
-  (``shared/JSBSIM-NOTES.md``); the difference that remains is named in the note.
+  JSBSim actually flew - the physics check. Each tolerance is the agreement this physics allows,
+  with its reason beside it; the difference that remains is named in the note.
 
 A disagreement is data (``passed=False`` with the numbers), never an exception.
 """
@@ -23,7 +23,6 @@ from .figures import ceilings_from_rates, peak_of_parabola
 from .model import Aircraft
 from .predict import BookAircraft, BookPrediction, max_level_speed
 from .results import Ceilings, ClimbCurve, Comparison, FlightResult, GlideSearch, LevelSpeed, TrimResult, _rel
-from .units import G0
 
 # Tolerances on |simulated / book_as_flown - 1|, each with the physical reason it is right.
 TOL_STALL = 0.01  # C_L at stall is the table's peak; only the dynamic entry (q, alpha-dot) adds
@@ -32,10 +31,7 @@ TOL_CLIMB_SPEED = 0.10  # the ROC curve is flat at its top: +-10 % in speed cost
 TOL_CEILING = 0.03  # a 2 % climb-rate error moves the ceiling ~2-3 % where ROC falls linearly
 TOL_LEVEL_SPEED = 0.02  # trim and control-surface drag come on top of the book's polar
 TOL_GLIDE = 0.02  # elevator trim drag and the non-zero path angle (L = W cos gamma)
-TOL_RANGE = 0.01  # Breguet with as-flown averages: quasi-steady cruise, T = D, L = W
-TOL_FUEL = 0.01
-TOL_ENDURANCE = 0.015  # as range, plus the speed falling with weight at constant C_L
-TOL_ELECTRIC_ENDURANCE = 0.01  # weight constant: only the averaging of eta and P_R remains
+# (the cruise rows' tolerances are the propulsion kind's: uavflight.propulsion.piston, .electric)
 TOL_SPEC = 0.05  # book with spec constants, where the generated propulsion realises the spec
 SPEC_REALISED = 0.03  # eta within 3 % of the spec: the propeller is at its design point (issue 3)
 
@@ -282,13 +278,14 @@ def compare_best_glide(book_ac: BookAircraft, search: GlideSearch) -> list[Compa
 
 
 def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: str) -> list[Comparison]:
-    """Range, fuel (or energy) and endurance of a constant-C_L (or constant-speed) leg."""
+    """Range, endurance and the fuel (or energy) of a constant-C_L (or constant-speed) leg: the
+    rows are the propulsion kind's (:meth:`uavflight.propulsion.PropulsionKind.cruise_comparisons`),
+    the condition and whether the spec column is checked are the leg's."""
     if not r.ok or "range_m" not in r.figures:
         return [failed_run(f"{leg} range", leg, "m", r)]
     f = r.figures
     cond = (f"{leg}, {f['altitude_mean_m']:.0f} m, C_L {f['cl_mean']:.3f}, "
             f"{f['tas_start_mps']:.1f} to {f['tas_end_mps']:.1f} m/s")
-    s = book_ac.wing_area_m2
     # The spec-constant book holds to TOL_SPEC only where the generated propulsion realises the spec:
     # near the propeller's design advance ratio. Elsewhere the gap is eta(J), shown, not checked.
     eta_dev = f["propeller_efficiency"] / book_ac.propeller_efficiency - 1.0
@@ -299,67 +296,9 @@ def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: st
         spec_note = (f" Spec column not checked: the fixed-pitch propeller runs at J = {f['advance_ratio_mean']:.3f}, "
                      f"off its design point, with eta {f['propeller_efficiency']:.3f} ({_pct(eta_dev)} from the "
                      f"spec's {book_ac.propeller_efficiency:.2f}).")
-    if ac.electric:
-        return _compare_electric(book_ac, f, cond, leg, spec_tol, spec_note)
-    w0, w1 = f["weight_start_n"], f["weight_end_n"]
-    eta, c, ld = f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"]
-    cl = f["cl_mean"]
-    cd_spec = book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency)
-    ld_spec = cl / cd_spec
-    out = []
-    r_spec = book.breguet_range_propeller(book_ac.propeller_efficiency, book_ac.sfc_per_m, ld_spec, w0, w1)
-    r_af = book.breguet_range_propeller(eta, c, ld, w0, w1)
-    note = (f"as flown eta = {eta:.4f}, c = {c:.4g} 1/m ({c / book_ac.sfc_per_m:.4f} x spec), L/D = {ld:.3f} "
-            f"(book polar {ld_spec:.3f}); W {w0:.1f} -> {w1:.1f} N. The as-flown Breguet uses averages "
-            f"of quantities that drift as the weight falls")
-    out.append(make("range", cond, "m", f["range_m"], float(r_spec), float(r_af), TOL_RANGE, note + spec_note,
-                    spec_tolerance=spec_tol))
-    # fuel for the distance flown, eq. 4.12 solved for W_final
-    w1_af = w0 * math.exp(-f["range_m"] * c / (eta * ld))
-    w1_spec = w0 * math.exp(-f["range_m"] * book_ac.sfc_per_m / (book_ac.propeller_efficiency * ld_spec))
-    g = G0  # JSBSim's inertia/weight-lbs is m g0
-    out.append(make("fuel burned", cond, "kg", f["fuel_used_kg"], (w0 - w1_spec) / g, (w0 - w1_af) / g,
-                    TOL_FUEL, "fuel eq. 4.12 needs to fly the simulated distance" + spec_note,
-                    spec_tolerance=spec_tol))
-    rho = f["density_kgm3"]
-    cd_af = cl / ld
-    e_spec = book.endurance_propeller(book_ac.propeller_efficiency, book_ac.sfc_per_m, cl, cd_spec, rho, s,
-                                      w0, w1)
-    e_af = book.endurance_propeller(eta, c, cl, cd_af, rho, s, w0, w1)
-    out.append(make("endurance", cond, "s", f["endurance_s"], float(e_spec), float(e_af), TOL_ENDURANCE,
-                    "constant altitude and C_L: the speed falls as sqrt(W) while fuel burns" + spec_note,
-                    spec_tolerance=spec_tol))
-    return out
-
-
-def _compare_electric(book_ac: BookAircraft, f: dict, cond: str, leg: str, spec_tol: float | None,
-                      spec_note: str) -> list[Comparison]:
-    energy = book_ac.usable_energy_j
-    eta_m = book_ac.motor_efficiency
-    eta = f["propeller_efficiency"]
-    p_r = f["mean_drag_power_w"]
-    cl = f["cl_mean"]
-    rho = f["density_kgm3"]
-    w = f["weight_start_n"]
-    s = book_ac.wing_area_m2
-    v = float(book.stall_speed(w, rho, s, cl))  # eq. 3.5 at the C_L flown
-    cd_spec = book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency)
-    p_r_spec = 0.5 * rho * v**3 * s * cd_spec
-    used = f["energy_used_j"]
-    e_spec = book.endurance_electric(used, eta_m, book_ac.propeller_efficiency, p_r_spec)
-    e_af = book.endurance_electric(used, eta_m, eta, p_r)
-    note = (f"as flown eta = {eta:.4f}, P_R = D V = {p_r:.2f} W (book polar {p_r_spec:.2f} W), "
-            f"motor efficiency {eta_m:.3f}; energy drawn {used / 3600:.2f} Wh of {energy / 3600:.2f} Wh usable")
-    return [
-        make("endurance", cond, "s", f["endurance_s"], float(e_spec), float(e_af), TOL_ELECTRIC_ENDURANCE,
-             note + spec_note, spec_tolerance=spec_tol),
-        make("range", cond, "m", f["range_m"], float(e_spec * v), float(e_af * v), TOL_ELECTRIC_ENDURANCE,
-             f"R = E V with V = sqrt(2 W / (rho S C_L)) = {v:.3f} m/s at the C_L and density flown (weight "
-             f"constant)" + spec_note, spec_tolerance=spec_tol),
-        make("battery energy used", cond, "J", used, energy, f["battery_energy_j"], 0.005,
-             "the battery system's integral against the integral of drawn power (shaft power / motor "
-             "efficiency); the spec column is the usable energy the leg was flown to"),
-    ]
+    return [make(row.quantity, cond, row.unit, row.simulated, row.book_spec, row.book_as_flown, row.tolerance,
+                 row.note, spec_tolerance=row.spec_tolerance)
+            for row in ac.propulsion_kind.cruise_comparisons(book_ac, f, spec_tol, spec_note)]
 
 
 def compare_climb_leg(book_ac: BookAircraft, r: FlightResult) -> list[Comparison]:

@@ -14,6 +14,7 @@ from . import units as u
 from .aero import AeroModel
 from .atmosphere import density
 from .geometry import Geometry
+from .propulsion import PropulsionKind, kind_of
 from .spec import AircraftSpec
 
 
@@ -31,8 +32,16 @@ class Aircraft:
         return self.spec.name
 
     @property
+    def propulsion_kind(self) -> PropulsionKind:
+        """The propulsion kind (:mod:`uavflight.propulsion`): its start and stop, energy bookkeeping,
+        recorded channels and book quantities."""
+        return kind_of(self.spec)
+
+    @property
     def electric(self) -> bool:
-        return self.spec.propulsion.is_electric
+        """Whether the kind is the electric one; removed once maneuvers use the kind (maneuvers.py
+        and flighttest/plan.py, fly.py, export.py still branch on it)."""
+        return self.propulsion_kind.kind == "electric"
 
     @classmethod
     def generate(cls, spec: AircraftSpec, out_dir: Path) -> Aircraft:

@@ -8,17 +8,16 @@ power and c) or from what JSBSim actually flew (the physics check, built in :mod
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from . import book
 from .atmosphere import RHO0, density
+from .propulsion import BookPropulsion, kind_of
 from .spec import AircraftSpec
-from .units import G0, HOUR, sfc_per_m_from_kg_per_kwh
+from .units import G0, HOUR
 
 SERVICE_CEILING_CLIMB_MPS = 100.0 * 0.3048 / 60.0  # 100 ft/min, the usual definition [m/s]
 CEILING_SEARCH_TOP_M = 20000.0  # the ISA modelled here ends at 20 km [m]
@@ -28,9 +27,10 @@ CEILING_SEARCH_TOP_M = 20000.0  # the ISA modelled here ends at 20 km [m]
 class BookAircraft:
     """The constants behind the book's equations (SI).
 
-    ``power_lapse`` maps the density ratio sigma to full-throttle shaft power over sea-level
-    power; ``sfc_per_m`` is the book's c (piston), ``usable_energy_j`` and ``motor_efficiency``
-    the battery side (electric).
+    ``propulsion`` holds the propulsion kind's own book quantities
+    (:class:`uavflight.propulsion.BookPropulsion`): its power lapse with altitude and its energy
+    constants (the book's c for a piston, the usable battery energy and the motor efficiency for an
+    electric), and its range and endurance formulas.
     """
 
     name: str
@@ -43,12 +43,18 @@ class BookAircraft:
     weight_final_n: float
     propeller_efficiency: float
     max_power_sl_w: float
-    electric: bool
-    sfc_per_m: float | None = None
-    usable_energy_j: float | None = None
-    motor_efficiency: float | None = None
-    power_lapse: Callable[[float], float] = field(default=book.piston_power_lapse, compare=False)
+    propulsion: BookPropulsion
     sources: tuple[str, ...] = ()
+
+    def power_lapse(self, sigma: float) -> float:
+        """Full-throttle shaft power over sea-level power at density ratio ``sigma`` [-]."""
+        return self.propulsion.power_lapse(sigma)
+
+    @property
+    def sfc_per_m(self) -> float | None:
+        """The book's c [1/m] for a kind that has one, else None; removed once validate.py reads it
+        from ``propulsion``."""
+        return getattr(self.propulsion, "sfc_per_m", None)
 
     def shaft_power_w(self, altitude_m: float) -> float:
         """Full-throttle shaft power at altitude [W]."""
@@ -58,22 +64,20 @@ class BookAircraft:
         return replace(self, weight_takeoff_n=weight_n)
 
 
-def _no_lapse(_sigma: float) -> float:
-    return 1.0
-
-
 def book_aircraft_from_spec(spec: AircraftSpec) -> BookAircraft:
-    """The designer's book inputs: the spec's own eta, rated power and c, the generated C_Lmax.
+    """The designer's book inputs: the spec's own eta, rated power and the kind's constants (c, or
+    battery energy and motor efficiency), the generated C_Lmax.
 
     The aircraft C_Lmax is the 3-D value the generator derives from the section cl_max
-    (:func:`uavflight.aero.build_aero_model`), the one the generated lift curve peaks at.
-    Piston power falls with density by Gagg and Ferrar's law (:func:`book.piston_power_lapse`);
-    an electric motor's does not.
+    (:func:`uavflight.aero.build_aero_model`), the one the generated lift curve peaks at. The
+    power lapse is the kind's: Gagg and Ferrar's law for a piston (:func:`book.piston_power_lapse`),
+    none for an electric motor.
     """
     from .aero import build_aero_model
 
     aero = build_aero_model(spec)
     p = spec.propulsion
+    propulsion = kind_of(spec).book_propulsion(spec)
     w_to = spec.mass.gross_kg * G0
     w_final = spec.mass.zero_fuel_kg * G0
     return BookAircraft(
@@ -87,15 +91,11 @@ def book_aircraft_from_spec(spec: AircraftSpec) -> BookAircraft:
         weight_final_n=w_final,
         propeller_efficiency=p.propeller.efficiency,
         max_power_sl_w=p.max_power_w,
-        electric=p.is_electric,
-        sfc_per_m=None if p.is_electric else sfc_per_m_from_kg_per_kwh(p.sfc_kg_per_kwh),
-        usable_energy_j=p.battery.usable_energy_j if p.is_electric else None,
-        motor_efficiency=p.motor_efficiency,
-        power_lapse=_no_lapse if p.is_electric else book.piston_power_lapse,
+        propulsion=propulsion,
         sources=(
             "eta, P_e, c from the spec",
             "C_Lmax from the generated lift curve",
-            "power lapse: none (electric)" if p.is_electric else "power lapse: Gagg-Ferrar",
+            propulsion.lapse_source,
         ),
     )
 
@@ -256,24 +256,8 @@ def predict(a: BookAircraft, altitude_m: float = 0.0) -> BookPrediction:
         power_available_w=np.full_like(v_grid, p_a),
         rate_of_climb_mps=np.asarray(rate_of_climb_curve(a, altitude_m, v_grid)),
     )
-    if a.electric:
-        energy, eta_m, eta = a.usable_energy_j, a.motor_efficiency, a.propeller_efficiency
-        cd_mp = book.drag_coefficient(cl_mp, cd0, ar, e)
-        v_end = math.sqrt(2.0 * w / (rho * s * cl_mp))
-        p_end = w * cd_mp / cl_mp * v_end
-        endurance = book.endurance_electric(energy, eta_m, eta, p_end)
-        range_m = book.range_electric(energy, eta_m, eta, w / ld_max * v_ld, v_ld)
-        fuel_fraction = None
-        notes.append("electric: weight constant, range at (L/D)max, endurance at minimum power")
-    else:
-        w_f = a.weight_final_n
-        range_m = book.breguet_range_propeller(a.propeller_efficiency, a.sfc_per_m, ld_max, w, w_f)
-        cd_mp = book.drag_coefficient(cl_mp, cd0, ar, e)
-        endurance = book.endurance_propeller(a.propeller_efficiency, a.sfc_per_m, cl_mp, cd_mp, rho, s,
-                                             w, w_f)
-        fuel_fraction = book.fuel_fraction(w, w_f)
-        notes.append("piston: Breguet range at (L/D)max (eq. 4.12), endurance at max C_L^1.5/C_D, "
-                     "constant altitude")
+    by_kind = a.propulsion.range_endurance(a, rho, cl_mp, ld_max, v_ld)
+    notes.append(by_kind.note)
     return BookPrediction(
         aircraft=a.name,
         altitude_m=altitude_m,
@@ -292,9 +276,9 @@ def predict(a: BookAircraft, altitude_m: float = 0.0) -> BookPrediction:
         max_level_speed_mps=v_max,
         absolute_ceiling_m=ceiling(a, 0.0),
         service_ceiling_m=ceiling(a, SERVICE_CEILING_CLIMB_MPS),
-        range_m=float(range_m),
-        endurance_s=float(endurance),
-        fuel_fraction=fuel_fraction,
+        range_m=float(by_kind.range_m),
+        endurance_s=float(by_kind.endurance_s),
+        fuel_fraction=by_kind.fuel_fraction,
         power_curve=curve,
         notes=tuple(notes),
     )

@@ -4,6 +4,10 @@ Every dimensional key names its unit (``area_m2``, ``max_power_w``, ``incidence_
 are bare numbers in that unit. :func:`load_spec` reads a file with ``yaml.safe_load`` and reports
 every problem at once in one :class:`~uavflight.errors.SpecError`, each with its path in the file,
 the bad value and what would be valid.
+
+The ``propulsion:`` section belongs to its kind (:data:`uavflight.propulsion.KINDS`, by
+``propulsion.type``): the kind names its keys, reads their values into its own frozen section
+(``spec.propulsion``) and says whether ``mass.fuel_kg`` applies.
 """
 
 from __future__ import annotations
@@ -13,12 +17,13 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import yaml
 
 from .errors import SpecError
 from .fields import Checker, fmt
+from .propulsion import KINDS, PropulsionKind, PropulsionSection
 
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 
@@ -82,7 +87,7 @@ class Drag:
 class Mass:
     empty_kg: float  # everything but fuel; an electric aircraft's battery is in here [kg]
     payload_kg: float  # [kg]
-    fuel_kg: float = 0.0  # usable fuel, piston only [kg]
+    fuel_kg: float = 0.0  # usable fuel, where the propulsion kind burns any (0 otherwise) [kg]
     cg_fraction_mac: float | None = None  # CG aft of the MAC leading edge / MAC [-]
     ixx_kgm2: float | None = None  # [kg m^2]
     iyy_kgm2: float | None = None
@@ -100,40 +105,6 @@ class Mass:
 
 
 @dataclass(frozen=True)
-class Propeller:
-    diameter_m: float  # [m]
-    efficiency: float  # design (cruise) efficiency, the book's eta [-]
-    design_speed_mps: float | None = None  # true airspeed where eta applies; None: V at (L/D)max
-
-
-@dataclass(frozen=True)
-class Battery:
-    energy_wh: float  # nominal stored energy [Wh]
-    usable_fraction: float  # fraction of energy_wh that may be drawn [-]
-    voltage_v: float  # nominal pack voltage [V]
-
-    @property
-    def usable_energy_j(self) -> float:
-        return self.energy_wh * self.usable_fraction * 3600.0
-
-
-@dataclass(frozen=True)
-class Propulsion:
-    type: Literal["piston", "electric"]
-    max_power_w: float  # shaft power at sea level [W]
-    propeller: Propeller
-    rated_rpm: float | None = None  # engine/motor speed at max power; None: from tip speed
-    gear_ratio: float = 1.0  # engine rpm / propeller rpm [-]
-    sfc_kg_per_kwh: float | None = None  # piston: brake specific fuel consumption, book's c
-    motor_efficiency: float | None = None  # electric: battery-to-shaft efficiency [-]
-    battery: Battery | None = None  # electric only
-
-    @property
-    def is_electric(self) -> bool:
-        return self.type == "electric"
-
-
-@dataclass(frozen=True)
 class AircraftSpec:
     name: str
     description: str
@@ -143,7 +114,7 @@ class AircraftSpec:
     fuselage: Fuselage
     drag: Drag
     mass: Mass
-    propulsion: Propulsion
+    propulsion: PropulsionSection  # the kind's section (uavflight.propulsion.KINDS)
     source_path: str | None = field(default=None, compare=False)
 
     @property
@@ -247,26 +218,28 @@ def _check_drag(c: Checker, raw: Any, path: str) -> Drag | None:
     return None if cd0 is None else Drag(cd0=cd0)
 
 
-def _check_mass(c: Checker, raw: Any, path: str, ptype: str | None) -> Mass | None:
+def _check_mass(c: Checker, raw: Any, path: str, kind: PropulsionKind | None) -> Mass | None:
+    """The mass section; ``fuel_kg`` is required where the propulsion kind carries fuel, refused
+    where it does not (the kind says why), and optional while the kind is unknown."""
     m = c.mapping(raw, path)
     if m is None:
         return None
     required = {"empty_kg", "payload_kg"}
     optional = {"cg_fraction_mac", "ixx_kgm2", "iyy_kgm2", "izz_kgm2"}
-    if ptype == "piston":
-        required.add("fuel_kg")
-    elif ptype == "electric":
-        if "fuel_kg" in m:
-            c.add(f"{path}.fuel_kg", "is for piston aircraft only; an electric aircraft carries a "
-                  "battery (its mass belongs in mass.empty_kg)")
-    else:
+    carries_fuel = kind is not None and kind.fuel_refused is None
+    if kind is None:
         optional.add("fuel_kg")
-    c.keys(m, path, required, optional | ({"fuel_kg"} if ptype == "electric" else set()))
+    elif carries_fuel:
+        required.add("fuel_kg")
+    else:
+        optional.add("fuel_kg")  # reported below, with the reason
+        if "fuel_kg" in m:
+            burners = [k.kind for k in KINDS.values() if k.fuel_refused is None]
+            c.add(f"{path}.fuel_kg", f"is for {' or '.join(burners)} aircraft only; {kind.fuel_refused}")
+    c.keys(m, path, required, optional)
     empty = c.number(m, path, "empty_kg", _positive, "> 0")
     payload = c.number(m, path, "payload_kg", lambda x: x >= 0, ">= 0")
-    fuel = 0.0
-    if ptype == "piston":
-        fuel = c.number(m, path, "fuel_kg", _positive, "> 0")
+    fuel = c.number(m, path, "fuel_kg", _positive, "> 0") if carries_fuel else 0.0
     cg = c.number(m, path, "cg_fraction_mac", lambda x: -0.2 <= x <= 0.8,
                   "between -0.2 and 0.8 (fraction of MAC aft of its leading edge)", required=False)
     inertias = [c.number(m, path, k, _positive, "> 0", required=False)
@@ -279,83 +252,46 @@ def _check_mass(c: Checker, raw: Any, path: str, ptype: str | None) -> Mass | No
                 ixx_kgm2=inertias[0], iyy_kgm2=inertias[1], izz_kgm2=inertias[2])
 
 
-def _check_propeller(c: Checker, raw: Any, path: str) -> Propeller | None:
-    m = c.mapping(raw, path)
-    if m is None:
-        return None
-    c.keys(m, path, {"diameter_m", "efficiency"}, {"design_speed_mps"})
-    d = c.number(m, path, "diameter_m", lambda x: 0.05 <= x <= 6, "between 0.05 and 6 m")
-    eta = c.number(m, path, "efficiency", lambda x: 0.3 <= x <= 0.92,
-                   "between 0.3 and 0.92 (fixed-pitch propellers peak near 0.85)")
-    v = c.number(m, path, "design_speed_mps", lambda x: 3 <= x <= 150, "between 3 and 150 m/s",
-                 required=False)
-    if None in (d, eta) or ("design_speed_mps" in m and v is None):
-        return None
-    return Propeller(diameter_m=d, efficiency=eta, design_speed_mps=v)
+def _one_of(names: list[str]) -> str:
+    quoted = [f"'{n}'" for n in names]
+    return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
 
 
-def _check_battery(c: Checker, raw: Any, path: str) -> Battery | None:
-    m = c.mapping(raw, path)
-    if m is None:
-        return None
-    c.keys(m, path, {"energy_wh", "usable_fraction", "voltage_v"}, set())
-    e = c.number(m, path, "energy_wh", _positive, "> 0")
-    f = c.number(m, path, "usable_fraction", lambda x: 0 < x <= 1, "in (0, 1]")
-    v = c.number(m, path, "voltage_v", _positive, "> 0")
-    if None in (e, f, v):
-        return None
-    return Battery(energy_wh=e, usable_fraction=f, voltage_v=v)
+def _kind_named(ptype: Any) -> PropulsionKind | None:
+    return KINDS.get(ptype) if isinstance(ptype, str) else None
 
 
-_PISTON_ONLY = ("sfc_kg_per_kwh",)
-_ELECTRIC_ONLY = ("motor_efficiency", "battery")
-
-
-def _check_propulsion(c: Checker, raw: Any, path: str) -> Propulsion | None:
+def _check_propulsion(c: Checker, raw: Any, path: str) -> PropulsionSection | None:
+    """The ``propulsion:`` section: ``type`` names the kind (:data:`uavflight.propulsion.KINDS`),
+    which gives its keys and reads their values; a key of another kind only is named as such."""
     m = c.mapping(raw, path)
     if m is None:
         return None
     ptype = m.get("type")
-    if ptype not in ("piston", "electric"):
-        c.add(f"{path}.type", f"must be 'piston' or 'electric', got {fmt(ptype)}")
-        ptype = None
-    common_req = {"type", "max_power_w", "propeller"}
-    common_opt = {"rated_rpm", "gear_ratio"}
-    if ptype == "piston":
-        req = common_req | {"sfc_kg_per_kwh"}
-        for k in _ELECTRIC_ONLY:
-            if k in m:
-                c.add(f"{path}.{k}", "is for electric propulsion only (this aircraft is piston)")
-        c.keys(m, path, req, common_opt | set(_ELECTRIC_ONLY))
-    elif ptype == "electric":
-        req = common_req | {"motor_efficiency", "battery"}
-        for k in _PISTON_ONLY:
-            if k in m:
-                c.add(f"{path}.{k}", "is for piston propulsion only (this aircraft is electric)")
-        c.keys(m, path, req, common_opt | set(_PISTON_ONLY))
-    else:
-        c.keys(m, path, {"type"}, common_req | common_opt | set(_PISTON_ONLY) | set(_ELECTRIC_ONLY))
-    power = c.number(m, path, "max_power_w", lambda x: 10 <= x <= 2e6, "between 10 W and 2 MW")
-    rpm = c.number(m, path, "rated_rpm", lambda x: 500 <= x <= 30000, "between 500 and 30000 rpm",
-                   required=False)
-    gear = c.number(m, path, "gear_ratio", lambda x: 0.2 <= x <= 10, "between 0.2 and 10",
-                    default=1.0, required=False)
-    prop = _check_propeller(c, m["propeller"], f"{path}.propeller") if "propeller" in m else None
-    sfc = motor = battery = None
-    if ptype == "piston":
-        sfc = c.number(m, path, "sfc_kg_per_kwh", lambda x: 0.15 <= x <= 1.5,
-                       "between 0.15 and 1.5 kg/kWh (piston engines burn 0.22-0.45)")
-        if sfc is None:
-            return None
-    elif ptype == "electric":
-        motor = c.number(m, path, "motor_efficiency", lambda x: 0.3 <= x <= 1.0, "between 0.3 and 1")
-        battery = _check_battery(c, m["battery"], f"{path}.battery") if "battery" in m else None
-        if motor is None or battery is None:
-            return None
-    if None in (ptype, power, gear, prop) or ("rated_rpm" in m and rpm is None):
+    kind = _kind_named(ptype)
+    every_key = {k for other in KINDS.values() for k in (*other.required_keys, *other.optional_keys)}
+    if kind is None:
+        c.add(f"{path}.type", f"must be {_one_of(list(KINDS))}, got {fmt(ptype)}")
+        c.keys(m, path, {"type"}, every_key)
+        # whichever kind was meant, what every kind finds wrong with the values is wrong
+        found = []
+        for other in KINDS.values():
+            trial = Checker(c.shown)
+            other.check_section(trial, m, path)
+            found.append(trial.problems)
+        c.problems += [p for p in found[0] if all(p in f for f in found[1:])]
         return None
-    return Propulsion(type=ptype, max_power_w=power, propeller=prop, rated_rpm=rpm,
-                      gear_ratio=gear, sfc_kg_per_kwh=sfc, motor_efficiency=motor, battery=battery)
+    own = {*kind.required_keys, *kind.optional_keys}
+    foreign: dict[str, list[str]] = {}  # a key of other kinds only -> those kinds, in registry order
+    for other in KINDS.values():
+        for k in (*other.required_keys, *other.optional_keys):
+            if k not in own:
+                foreign.setdefault(k, []).append(other.kind)
+    for k, owners in foreign.items():
+        if k in m:
+            c.add(f"{path}.{k}", f"is for {' or '.join(owners)} propulsion only (this aircraft is {ptype})")
+    c.keys(m, path, {"type", *kind.required_keys}, set(kind.optional_keys) | set(foreign))
+    return kind.check_section(c, m, path)
 
 
 _TOP_REQUIRED = {"name", "wing", "horizontal_tail", "vertical_tail", "fuselage", "drag", "mass",
@@ -393,11 +329,8 @@ def parse_spec(raw: Any, source: str = "<spec>") -> AircraftSpec:
     sections["fuselage"] = _check_fuselage(c, m["fuselage"], "fuselage") if "fuselage" in m else None
     sections["drag"] = _check_drag(c, m["drag"], "drag") if "drag" in m else None
     prop = _check_propulsion(c, m["propulsion"], "propulsion") if "propulsion" in m else None
-    ptype = None
-    if isinstance(m.get("propulsion"), Mapping):
-        t = m["propulsion"].get("type")
-        ptype = t if t in ("piston", "electric") else None
-    sections["mass"] = _check_mass(c, m["mass"], "mass", ptype) if "mass" in m else None
+    kind = _kind_named(m["propulsion"].get("type")) if isinstance(m.get("propulsion"), Mapping) else None
+    sections["mass"] = _check_mass(c, m["mass"], "mass", kind) if "mass" in m else None
     if c.problems or name is None or prop is None or any(v is None for v in sections.values()):
         if not c.problems:  # pragma: no cover - every None above records a problem
             c.add("(top level)", "incomplete spec")

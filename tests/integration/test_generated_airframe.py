@@ -155,7 +155,7 @@ def _trim_level(f, spec, h_m: float, v_mps: float) -> tuple[bool, str]:
 
     ic()
     f["fcs/throttle-cmd-norm"] = 0.5
-    if spec.propulsion.is_electric:  # FGElectric starts at 0 rpm: spin up, then re-IC
+    if spec.propulsion.type == "electric":  # FGElectric starts at 0 rpm: spin up, then re-IC
         for _ in range(round(2.0 / DT_S)):
             f.run()
         ic()

@@ -17,6 +17,7 @@ import pytest
 
 from uavflight import propulsion as pm
 from uavflight.jsbsim_xml.propulsion import ignition, propulsion_xml
+from uavflight.propulsion.piston import _piston_terms
 from uavflight.spec import load_spec
 from uavflight.units import FOOT, HORSEPOWER, KILOWATT_HOUR, POUND_FORCE, POUND_MASS
 
@@ -85,7 +86,7 @@ class Tunnel:
         assert fdm.run_ic()
         fdm["atmosphere/wind-north-fps"] = -airspeed_mps / FOOT
         fdm["fcs/throttle-cmd-norm"] = throttle
-        if not spec.propulsion.is_electric:
+        if spec.propulsion.type != "electric":
             fdm["propulsion/magneto_cmd"] = 3
             fdm["propulsion/set-running"] = -1
 
@@ -179,7 +180,7 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     # 1e-3: the system reads the rpm of the step before (systems run before propulsion), and the
     # heavy generated propeller is still settling towards its windmilling rpm (4e-5 measured)
     assert t.fdm["propulsion/engine/friction-hp"] * HORSEPOWER == pytest.approx(friction, rel=1e-3)
-    _, pumping, _ = pm._piston_terms(model.piston, 1000.0, rpm, 0.0)
+    _, pumping, _ = _piston_terms(model.piston, 1000.0, rpm, 0.0)
     assert t.shaft_power_w == pytest.approx(float(pumping) - friction, rel=0.005)
     assert t.thrust_n < 0  # the windmilling propeller drags
     # running again: FGPiston's own friction, none added on top
@@ -313,7 +314,7 @@ def flight(root: Path, spec, airspeed_mps: float, altitude_m: float = 1000.0) ->
     fdm["ic/vt-fps"] = airspeed_mps / FOOT
     assert fdm.run_ic()
     fdm["fcs/throttle-cmd-norm"] = 0.5
-    if not spec.propulsion.is_electric:
+    if spec.propulsion.type != "electric":
         fdm["propulsion/magneto_cmd"] = 3
         fdm["propulsion/set-running"] = -1
     return fdm
@@ -327,7 +328,7 @@ def test_full_trim_passes_powered(generated, name):
         fdm = flight(generated, spec, float(v))
         fdm["simulation/do_simple_trim"] = 1  # raises if the trim fails
         assert 0.0 < fdm["fcs/throttle-pos-norm"] < 1.0
-        if spec.propulsion.is_electric:
+        if spec.propulsion.type == "electric":
             assert fdm["systems/battery/energy-used-j"] == 0.0
 
 

@@ -76,7 +76,7 @@ def _weight_n(spec: AircraftSpec) -> float:
 
 def _class_of(spec: AircraftSpec) -> str:
     m = spec.mass.gross_kg
-    if spec.propulsion.is_electric:
+    if spec.propulsion.type == "electric":
         return "small electric" if m <= 25 else "electric"
     if m <= 30:
         return "small piston"
@@ -97,12 +97,12 @@ CLASS_BANDS = {
 
 def test_bundled_set_covers_the_classes_issue_3_asks_for():
     specs = [load_spec(p) for p in SPEC_PATHS]
-    piston = [s for s in specs if not s.propulsion.is_electric]
+    piston = [s for s in specs if s.propulsion.type != "electric"]
     assert any(10 <= s.mass.gross_kg <= 30 for s in piston), "no small piston UAV (10-30 kg)"
     assert any(100 <= s.mass.gross_kg <= 250 for s in piston), "no ~150 kg tactical piston UAV"
     assert any(700 <= s.mass.gross_kg <= 1500 and s.mass.fuel_kg / s.mass.gross_kg > 0.2
                for s in piston), "no MALE-class piston UAV (~1,000 kg, large fuel fraction)"
-    assert any(s.propulsion.is_electric and 2 <= s.mass.gross_kg <= 25 for s in specs), \
+    assert any(s.propulsion.type == "electric" and 2 <= s.mass.gross_kg <= 25 for s in specs), \
         "no electric UAV of 2-25 kg"
     assert {"c172", "aerosonde"} <= {p.stem for p in SPEC_PATHS}
 
@@ -159,7 +159,7 @@ def test_stall_speed_and_fuel_fraction_are_physical(path):
     # eq. 3.5 with a 3-D C_Lmax of 0.9 x the section value (a common first estimate): a units check
     v_stall = math.sqrt(2 * _weight_n(spec) / (1.225 * spec.wing.area_m2 * 0.9 * spec.wing.airfoil.cl_max))
     assert 5.0 <= v_stall <= 45.0, f"{spec.name}: sea-level stall {v_stall:.1f} m/s"
-    if not spec.propulsion.is_electric:
+    if spec.propulsion.type != "electric":
         fraction = spec.mass.fuel_kg / spec.mass.gross_kg
         assert 0.05 <= fraction <= 0.45, f"{spec.name}: fuel fraction {fraction:.2f}"
 
@@ -177,7 +177,7 @@ def test_electric_packs_store_a_plausible_energy_per_kg():
     """Pack energy per kg of aircraft: 20-120 Wh/kg (10-50 % battery at 200-250 Wh/kg of cells)."""
     for path in SPEC_PATHS:
         spec = load_spec(path)
-        if spec.propulsion.is_electric:
+        if spec.propulsion.type == "electric":
             per_kg = spec.propulsion.battery.energy_wh / spec.mass.gross_kg
             assert 20.0 <= per_kg <= 120.0, f"{spec.name}: {per_kg:.0f} Wh per kg of aircraft"
 

@@ -6,6 +6,7 @@ import pytest
 
 from uavflight.compare import compare_ceilings, compare_climb_curve, make
 from uavflight.predict import BookAircraft, predict
+from uavflight.propulsion import PistonBook
 from uavflight.results import Ceilings, ClimbCurve
 from uavflight.units import sfc_per_m_from_kg_per_kwh
 
@@ -13,7 +14,7 @@ G0 = 9.80665
 BOOK = BookAircraft(
     name="sentinel", wing_area_m2=3.5, aspect_ratio=8.96, oswald_efficiency=0.8, cd0=0.03, cl_max=1.3,
     weight_takeoff_n=150 * G0, weight_final_n=125 * G0, propeller_efficiency=0.8, max_power_sl_w=15000.0,
-    electric=False, sfc_per_m=sfc_per_m_from_kg_per_kwh(0.45),
+    propulsion=PistonBook(sfc_per_m=sfc_per_m_from_kg_per_kwh(0.45)),
 )
 
 

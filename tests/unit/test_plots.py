@@ -170,7 +170,7 @@ def synthetic_mission(out_dir: Path | None = None, aircraft: str = "sentinel") -
     trims = [synthetic_trim(spec, aero, 0.0, float(v), 0.0, 0.5, eta) for v in np.array([1.1, 1.4, 1.7, 2.1]) * vs]
     trims.append(TrimResult(success=False, status="beyond_stall", message="trim failed: beyond stall",
                             altitude_m=0.0, tas_mps=15.0, gamma_rad=0.0))
-    flights = synthetic_flights(spec, electric=spec.propulsion.is_electric)
+    flights = synthetic_flights(spec, electric=spec.propulsion.type == "electric")
     return MissionResult(spec, Path(out_dir or "/nonexistent") / "aircraft", predict(book_ac, 0.0), tuple(trims),
                          curves, ceil, synthetic_level_speed(spec, aero, book_ac), flights,
                          synthetic_comparisons(flights))

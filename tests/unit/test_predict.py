@@ -7,13 +7,14 @@ import pytest
 from uavflight import book
 from uavflight.atmosphere import density
 from uavflight.predict import SERVICE_CEILING_CLIMB_MPS, BookAircraft, max_rate_of_climb, predict
+from uavflight.propulsion import ElectricBook, PistonBook
 from uavflight.units import sfc_per_m_from_kg_per_kwh
 
 G0 = 9.80665
 SENTINEL = BookAircraft(
     name="sentinel", wing_area_m2=3.5, aspect_ratio=5.6**2 / 3.5, oswald_efficiency=0.8, cd0=0.03,
     cl_max=1.5, weight_takeoff_n=150 * G0, weight_final_n=125 * G0, propeller_efficiency=0.8,
-    max_power_sl_w=15000.0, electric=False, sfc_per_m=sfc_per_m_from_kg_per_kwh(0.30),
+    max_power_sl_w=15000.0, propulsion=PistonBook(sfc_per_m=sfc_per_m_from_kg_per_kwh(0.30)),
 )
 
 
@@ -62,7 +63,7 @@ def test_piston_endurance_matches_closed_form():
     p = predict(SENTINEL, 1000.0)
     cl = book.cl_for_max_endurance_propeller(SENTINEL.aspect_ratio, 0.8, 0.03)
     cd = 4 * 0.03  # C_Di = 3 C_D0 at max C_L^1.5/C_D
-    expected = book.endurance_propeller(0.8, SENTINEL.sfc_per_m, cl, cd, density(1000.0), 3.5,
+    expected = book.endurance_propeller(0.8, SENTINEL.propulsion.sfc_per_m, cl, cd, density(1000.0), 3.5,
                                         150 * G0, 125 * G0)
     assert p.endurance_s == pytest.approx(expected, rel=1e-12)
     assert p.power_available_w == pytest.approx(
@@ -73,8 +74,7 @@ def test_electric_endurance_and_range():
     a = BookAircraft(
         name="volt", wing_area_m2=0.6, aspect_ratio=8.0, oswald_efficiency=0.8, cd0=0.03,
         cl_max=1.5, weight_takeoff_n=6 * G0, weight_final_n=6 * G0, propeller_efficiency=0.7,
-        max_power_sl_w=600.0, electric=True, usable_energy_j=300 * 0.9 * 3600,
-        motor_efficiency=0.85, power_lapse=lambda sigma: 1.0,
+        max_power_sl_w=600.0, propulsion=ElectricBook(usable_energy_j=300 * 0.9 * 3600, motor_efficiency=0.85),
     )
     p = predict(a, 0.0)
     # hand: E = 972 kJ * 0.85 * 0.7 / P_R,min; R = 972 kJ * 0.85 * 0.7 * (L/D)max / W

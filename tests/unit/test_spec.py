@@ -7,6 +7,7 @@ import pytest
 import yaml
 
 from uavflight.errors import SpecError
+from uavflight.propulsion import kind_of
 from uavflight.spec import load_spec, parse_spec
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -42,7 +43,8 @@ def test_example_spec_loads_with_defaults():
 
 def test_electric_spec_parses():
     spec = parse_spec(ELECTRIC)
-    assert spec.propulsion.is_electric
+    assert spec.propulsion.type == "electric"
+    assert kind_of(spec).kind == "electric"
     assert spec.mass.fuel_kg == 0.0
     assert spec.propulsion.battery.usable_energy_j == pytest.approx(500 * 0.9 * 3600)
 

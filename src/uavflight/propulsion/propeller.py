@@ -1,10 +1,15 @@
-"""Propulsion models: fixed-pitch propeller, piston engine, electric motor and battery.
+"""The fixed-pitch propeller, shared by the propeller-driven propulsion kinds (piston, electric).
 
-Pure Python/numpy; :mod:`uavflight.jsbsim_xml.propulsion` writes these models as JSBSim files and
-this module is the book side's source of the same numbers (the propeller's eta(J), the engine's
-power lapse, the brake SFC the aircraft really burns).
+Pure Python/numpy: :mod:`uavflight.jsbsim_xml.propulsion` writes the propeller file from
+:class:`PropellerModel`, and the book side reads the same eta(J) from it.
 
-Propeller
+Spec section
+    Every propeller-driven kind's ``propulsion:`` section holds ``max_power_w`` (shaft power at
+    sea level), ``propeller`` (diameter, the book's eta at the design point, optionally the
+    design speed) and optionally ``rated_rpm`` and ``gear_ratio``;
+    :func:`check_propeller_driven` reads them and the kind adds its own keys
+    (:class:`PropellerDrivenSection` is the base of the kinds' sections).
+Blade-element design
     A blade-element/momentum (BEM) model of a fixed-pitch propeller of constant geometric pitch,
     solved at each advance ratio J with Prandtl's tip loss in the single-equation form of Ning
     (2014), gives C_T(J) and C_P(J) from static thrust through zero thrust into windmilling. Its
@@ -13,25 +18,15 @@ Propeller
     maximum speed it turns at the rated rpm (so the engine does not overspeed in level flight).
     The thrust coefficient is then scaled by an installation factor so that eta at the design
     advance ratio equals the spec's ``propulsion.propeller.efficiency`` exactly.
-Piston engine
-    The parameters of JSBSim's FGPiston model (displacement, friction mean effective pressure,
-    manifold pressures, indicated SFC) are derived so that the full-throttle sea-level brake
-    power at the rated rpm is the spec's ``max_power_w`` and the power lapse with altitude is
-    Gagg and Ferrar's, P/P_SL = 1.132 sigma - 0.132 (NACA TN 483, 1934). :func:`piston_power_w`
-    restates the FGPiston steady state so the book side uses the same curve JSBSim flies.
-Fuel
-    FGPiston's own ``<bsfc>`` is an indicated figure (see shared/JSBSIM-NOTES.md); the generated
-    aircraft therefore freezes JSBSim's fuel consumption and draws fuel at c * P_brake from a
-    ``<system>``, so the brake SFC it burns is the spec's ``sfc_kg_per_kwh`` at every power.
-Electric
-    JSBSim's FGElectric delivers throttle x rated power to the shaft and consumes nothing; the
-    battery (:class:`BatteryModel`) is a generated ``<system>`` that integrates shaft power /
-    motor efficiency.
+Engine and propeller together
+    :func:`with_steady_state_inertia` raises the propeller's inertia to what JSBSim trim's engine
+    steady state needs with the kind's engine, and :func:`solve_operating_point` finds the rpm
+    where the kind's engine and the propeller balance.
 
 References
 ----------
 Fahlstrom & Gleason, *Introduction to UAV Systems*, 4th ed., 2012, eq. 4.5 (P_A = eta P_e),
-eq. 4.7 (fuel flow c P_e), eq. 4.14 (speed for maximum L/D), ch. 6 (electric propulsion).
+eq. 4.14 (speed for maximum L/D).
 S. A. Ning, "A simple solution method for the blade element momentum equations with guaranteed
 convergence", Wind Energy 17 (2014) 1327-1345.
 E. N. Jacobs, K. E. Ward, R. M. Pinkerton, NACA Report 460 (1933), for the section polar shape.
@@ -43,24 +38,20 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq, least_squares
 
-from .atmosphere import isa
-from .errors import GenerationError
-from .spec import AircraftSpec
-from .units import (
-    FOOT,
-    HORSEPOWER,
-    HOUR,
-    INCH,
-    KILOWATT_HOUR,
-    POUND_PER_HORSEPOWER_HOUR,
-    WATT_HOUR,
-)
+from ..atmosphere import isa
+from ..errors import GenerationError
+from ..fields import Checker
+
+if TYPE_CHECKING:
+    from ..spec import AircraftSpec
 
 RHO_SEA_LEVEL = 1.225  # ISA sea-level density used for the design point [kg/m^3]
 SPEED_OF_SOUND_SEA_LEVEL = 340.294  # ISA sea-level speed of sound [m/s]
@@ -86,36 +77,88 @@ TIP_MACH_LIMIT = 0.85  # above this, compressibility losses make the tables inva
 INSTALLATION_FACTOR_RANGE = (0.55, 1.15)  # accepted eta_spec / eta_BEM [-]
 
 # --- JSBSim trim's engine steady state ------------------------------------------------------
-# FGPropulsion::GetSteadyState marches every engine with a fixed 0.5 s step; explicit Euler on
-# I d(omega)/dt = Q_engine - Q_prop is stable only if I > 0.5 s * d(Q_prop - Q_engine)/d(omega)/2.
-# The propeller inertia is raised to that value (x this margin) when the physical one is lighter.
+# FGPropulsion::GetSteadyState marches every engine with a fixed 0.5 s step
+# (src/models/FGPropulsion.cpp); explicit Euler on I d(omega)/dt = Q_engine - Q_prop is stable
+# only if I > 0.5 s * d(Q_prop - Q_engine)/d(omega)/2. The propeller inertia is raised to that
+# value (x this margin) when the physical one is lighter.
 JSBSIM_STEADY_STATE_DT_S = 0.5  # [s]
 STEADY_STATE_LAMBDA_DT = 1.5  # target lambda*dt: converges by a factor 0.5 a step (diverges at 2) [-]
 STEADY_STATE_SPEED_FRACTION = 0.5  # lowest airspeed checked, x the design speed (trim is in flight) [-]
 
-# --- piston engine (FGPiston parameter choices) ---------------------------------------------
-GAGG_FERRAR_A = 1.132  # P/P_SL = A sigma - B (Gagg & Ferrar, NACA TN 483, 1934)
-GAGG_FERRAR_B = 0.132
-FGPISTON_R_AIR = 287.3  # gas constant FGPiston uses [J/(kg K)]
-FGPISTON_STANDARD_PRESSURE = 101320.73  # FGPiston's sea-level reference for the airbox [Pa]
-FGPISTON_MIXTURE_REFERENCE_PA = 101325.0  # FGPiston's mixture reference pressure [Pa]
-FGPISTON_GAMMA = 1.3  # ratio of specific heats in FGPiston's volumetric-efficiency term [-]
-FGPISTON_STOICHIOMETRIC_AFR = 14.7  # [-]
-FGPISTON_HP_CONSTANT = 22371.0  # FGPiston's (1/2)*60*745.7 in pumping/friction power [-]
-FGPISTON_LB_PER_KG = 2.2046  # FGPiston's own kg->lb factor in the fuel flow [-]
-BEST_POWER_FUEL_AIR = 0.0830  # middle of FGPiston's mixture-efficiency plateau (AFR 12.0) [-]
-MEAN_PISTON_SPEED_RATED = 11.0  # [m/s] typical of light aircraft and UAV engines
-PEAK_PISTON_SPEED_FPS = 100.0  # FGPiston's peak-piston-speed (its default) [ft/s]
-VOLUMETRIC_EFFICIENCY = 0.85  # [-]
-COMPRESSION_RATIO = 8.5  # [-]
-MAX_MAP_FRACTION = 0.96  # full-throttle manifold pressure / ambient [-]
-MIN_MAP_FRACTION = 0.25  # closed-throttle manifold pressure at idle / standard [-]
-IDLE_RPM_FRACTION = 0.25  # idle rpm / rated rpm [-]
-STATIC_FMEP_FRACTION = 0.25  # share of friction MEP independent of piston speed [-]
+#: Keys every propeller-driven kind's ``propulsion:`` section has, besides ``type`` and its own.
+PROPELLER_DRIVEN_REQUIRED = ("max_power_w", "propeller")
+PROPELLER_DRIVEN_OPTIONAL = ("rated_rpm", "gear_ratio")
 
 
 # =============================================================================================
-# Propeller
+# Spec section
+# =============================================================================================
+
+
+@dataclass(frozen=True)
+class Propeller:
+    """The spec's ``propulsion.propeller``."""
+
+    diameter_m: float  # [m]
+    efficiency: float  # design (cruise) efficiency, the book's eta [-]
+    design_speed_mps: float | None = None  # true airspeed where eta applies; None: V at (L/D)max
+
+
+@dataclass(frozen=True, kw_only=True)
+class PropellerDrivenSection:
+    """What every propeller-driven kind's ``propulsion:`` section holds; a kind's section adds its
+    own keys (:class:`uavflight.propulsion.piston.PistonSection`, ...)."""
+
+    max_power_w: float  # shaft power at sea level [W]
+    propeller: Propeller
+    rated_rpm: float | None = None  # engine/motor speed at max power; None: from tip speed
+    gear_ratio: float = 1.0  # engine rpm / propeller rpm [-]
+
+    def common_fields(self) -> dict[str, Any]:
+        """This section's propeller-driven fields by name (shallow), to build a kind's section from."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(PropellerDrivenSection)}
+
+
+def _check_propeller(c: Checker, raw: Any, path: str) -> Propeller | None:
+    m = c.mapping(raw, path)
+    if m is None:
+        return None
+    c.keys(m, path, {"diameter_m", "efficiency"}, {"design_speed_mps"})
+    d = c.number(m, path, "diameter_m", lambda x: 0.05 <= x <= 6, "between 0.05 and 6 m")
+    eta = c.number(m, path, "efficiency", lambda x: 0.3 <= x <= 0.92,
+                   "between 0.3 and 0.92 (fixed-pitch propellers peak near 0.85)")
+    v = c.number(m, path, "design_speed_mps", lambda x: 3 <= x <= 150, "between 3 and 150 m/s",
+                 required=False)
+    if None in (d, eta) or ("design_speed_mps" in m and v is None):
+        return None
+    return Propeller(diameter_m=d, efficiency=eta, design_speed_mps=v)
+
+
+def check_propeller_driven(c: Checker, m: Mapping[str, Any], path: str) -> PropellerDrivenSection | None:
+    """Read the propeller-driven keys of a ``propulsion:`` mapping (its keys already checked),
+    recording every problem in ``c``; None when one of them is bad."""
+    power = c.number(m, path, "max_power_w", lambda x: 10 <= x <= 2e6, "between 10 W and 2 MW")
+    rpm = c.number(m, path, "rated_rpm", lambda x: 500 <= x <= 30000, "between 500 and 30000 rpm",
+                   required=False)
+    gear = c.number(m, path, "gear_ratio", lambda x: 0.2 <= x <= 10, "between 0.2 and 10",
+                    default=1.0, required=False)
+    prop = _check_propeller(c, m["propeller"], f"{path}.propeller") if "propeller" in m else None
+    if None in (power, gear, prop) or ("rated_rpm" in m and rpm is None):
+        return None
+    return PropellerDrivenSection(max_power_w=power, propeller=prop, rated_rpm=rpm, gear_ratio=gear)
+
+
+def propeller_driven_rows(section: PropellerDrivenSection, kind: str, num: Callable[[float], str]
+                          ) -> list[tuple[str, str]]:
+    """The report's rows for the propeller-driven part of a spec, numbers shown by ``num``."""
+    return [
+        ("propulsion", f"{kind}, {num(section.max_power_w / 1000)} kW at sea level"),
+        ("propeller", f"{num(section.propeller.diameter_m)} m, eta {num(section.propeller.efficiency)}"),
+    ]
+
+
+# =============================================================================================
+# Blade-element model and the tables JSBSim flies
 # =============================================================================================
 
 
@@ -627,271 +670,18 @@ def _zero_crossing(j: np.ndarray, ct: np.ndarray) -> float:
 
 
 # =============================================================================================
-# Piston engine (FGPiston parameters and its steady state)
+# The propeller with its engine
 # =============================================================================================
 
 
-@dataclass(frozen=True)
-class PistonEngineModel:
-    """A normally aspirated four-stroke as JSBSim's FGPiston models it, in SI.
+def with_steady_state_inertia(bare: PropellerModel, engine_power_w: Callable[[float], float]) -> PropellerModel:
+    """``bare`` with the inertia JSBSim trim's engine steady state needs with this engine.
 
-    Air flow = displacement x rpm/120 x volumetric efficiency x MAP/(R T); power = fuel flow /
-    indicated SFC minus pumping and friction (FMEP = static + dynamic x mean piston speed).
+    ``engine_power_w`` maps propeller rpm to the engine's full-throttle shaft power at sea level
+    [W]; the written inertia is the larger of the physical one and that minimum.
     """
-
-    max_power_w: float  # full-throttle brake power at sea level and rated rpm [W]
-    rated_rpm: float  # engine rpm [rpm]
-    idle_rpm: float  # [rpm]
-    displacement_m3: float  # swept volume [m^3] (four-stroke equivalent)
-    cylinders: int  # [-]
-    bore_m: float  # [m]
-    stroke_m: float  # [m]
-    compression_ratio: float  # [-]
-    volumetric_efficiency: float  # [-]
-    max_manifold_pressure_pa: float  # full-throttle MAP at sea level, rated rpm [Pa]
-    min_manifold_pressure_pa: float  # closed-throttle MAP at idle rpm, sea level [Pa]
-    static_fmep_pa: float  # [Pa]
-    dynamic_fmep_pa_per_mps: float  # FMEP per unit mean piston speed [Pa/(m/s)]
-    indicated_sfc_kg_per_j: float  # FGPiston <bsfc>, fuel per indicated work [kg/J]
-    brake_sfc_kg_per_j: float  # the spec's c, fuel per shaft work, drawn by the fuel system [kg/J]
-    fuel_air_ratio: float  # held by the automatic mixture [-]
-
-    @property
-    def mixture_per_pa(self) -> float:
-        """FGPiston mixture setting per pascal of ambient pressure that holds ``fuel_air_ratio`` [1/Pa].
-
-        FGPiston's equivalence ratio is 1.3 x mixture x 101325 / p_amb, so the automatic mixture
-        is mixture = (F/A x 14.7) p_amb / (1.3 x 101325).
-        """
-        return self.fuel_air_ratio * FGPISTON_STOICHIOMETRIC_AFR / (1.3 * FGPISTON_MIXTURE_REFERENCE_PA)
-
-    @property
-    def stroke_in(self) -> float:
-        return self.stroke_m / INCH
-
-
-def _mean_piston_speed_fps(rpm: float, stroke_in: float) -> float:
-    return rpm * stroke_in / 360.0  # 2 N S with S in inches -> ft/s, FGPiston's form
-
-
-def _piston_terms(engine: PistonEngineModel, altitude_m: float, rpm: ArrayLike, throttle: float
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Indicated, pumping and friction power of the FGPiston steady state [W] (see piston_power_w)."""
-    atm = isa(altitude_m)
-    p_amb = float(atm.pressure_pa)
-    t_amb = float(atm.temperature_k)
-    n = np.asarray(rpm, dtype=float)
-    stroke_in = engine.stroke_in
-    mps = _mean_piston_speed_fps(n, stroke_in)
-    mps_rated = _mean_piston_speed_fps(engine.rated_rpm, stroke_in)
-    mps_idle = _mean_piston_speed_fps(engine.idle_rpm, stroke_in)
-    ze_rated = PEAK_PISTON_SPEED_FPS / mps_rated
-    z_airbox = FGPISTON_STANDARD_PRESSURE * ze_rated / engine.max_manifold_pressure_pa - ze_rated
-    z_throttle = (PEAK_PISTON_SPEED_FPS / mps_idle) * (
-        FGPISTON_STANDARD_PRESSURE / engine.min_manifold_pressure_pa - 1) - z_airbox
-    ze = PEAK_PISTON_SPEED_FPS / np.maximum(mps, 1e-9)
-    zt = (1 - throttle) ** 2 * z_throttle
-    map_pa = p_amb * ze / (ze + z_airbox + zt)
-    g = FGPISTON_GAMMA
-    cr = engine.compression_ratio
-    ratio = np.minimum(p_amb / map_pa, cr)
-    ev = (g - 1) / g + (cr - ratio) / (g * (cr - 1))
-    m_air = engine.displacement_m3 * (n / 60) / 2 * engine.volumetric_efficiency * ev * map_pa / (
-        FGPISTON_R_AIR * t_amb)
-    m_fuel = m_air * engine.fuel_air_ratio
-    isfc_lb_hph = engine.indicated_sfc_kg_per_j / POUND_PER_HORSEPOWER_HOUR
-    # FGPiston's mixture efficiency is 1 on its plateau, where the automatic mixture holds F/A
-    indicated_hp = m_fuel * FGPISTON_LB_PER_KG * 3600 / isfc_lb_hph
-    per_pa_hp = engine.displacement_m3 * n / (4 * FGPISTON_HP_CONSTANT)  # four-stroke
-    pumping_hp = (map_pa - p_amb) * engine.volumetric_efficiency * per_pa_hp
-    return indicated_hp * HORSEPOWER, pumping_hp * HORSEPOWER, -friction_power_w(engine, n)
-
-
-def friction_power_w(engine: PistonEngineModel, rpm: ArrayLike) -> np.ndarray | float:
-    """Power the engine's friction absorbs at ``rpm``, FMEP = static + dynamic x mean piston speed [W].
-
-    FGPiston subtracts it while the engine runs. Friction MEP is what motoring an unfired engine
-    measures, so a stopped engine turned by its windmilling propeller absorbs the same power;
-    FGPiston leaves it out then (its FMEP is 0 unless running), and the generated power system
-    puts it back (:mod:`uavflight.jsbsim_xml.propulsion`).
-    """
-    n = np.maximum(np.asarray(rpm, dtype=float), 0.0)
-    fmep = engine.dynamic_fmep_pa_per_mps * _mean_piston_speed_fps(n, engine.stroke_in) * FOOT + engine.static_fmep_pa
-    power = fmep * engine.displacement_m3 * n / (4 * FGPISTON_HP_CONSTANT) * HORSEPOWER  # four-stroke
-    return float(power) if np.ndim(power) == 0 else power
-
-
-def piston_power_w(engine: PistonEngineModel, altitude_m: float, rpm: ArrayLike,
-                   throttle: float = 1.0) -> np.ndarray | float:
-    """Steady-state brake power of the generated FGPiston engine [W].
-
-    Parameters
-    ----------
-    engine
-        The engine model.
-    altitude_m
-        ISA geometric altitude [m].
-    rpm
-        Engine speed [rpm].
-    throttle
-        Throttle position 0-1 [-].
-
-    Notes
-    -----
-    Restates the FGPiston (JSBSim 1.3) steady state with the generated settings (no ram
-    recovery, automatic best-power mixture, no static friction): manifold pressure
-    MAP = p Z_e/(Z_e + Z_airbox + (1-throttle)^2 Z_throttle), Z_e = peak / mean piston speed;
-    air flow m = V_d N/120 eta_v e_v MAP/(R T) with e_v = (g-1)/g + (CR - p/MAP)/(g (CR-1));
-    indicated power = m (F/A) / ISFC; pumping (MAP - p) eta_v and friction FMEP subtract.
-    """
-    power = sum(_piston_terms(engine, altitude_m, rpm, throttle))
-    return float(power) if np.ndim(power) == 0 else power
-
-
-def design_piston_engine(spec: AircraftSpec, propeller: PropellerModel) -> PistonEngineModel:
-    """FGPiston parameters realising the spec's power at the rated rpm and Gagg-Ferrar's lapse.
-
-    At sea level, full throttle and rated rpm the indicated power is 1.132 P_max and pumping plus
-    friction take 0.132 P_max, so P(sigma) = 1.132 sigma P_max - (friction + pumping) follows
-    Gagg and Ferrar (NACA TN 483) at the rated rpm. The displacement follows from the air flow
-    that indicated power needs; the indicated SFC is set so that JSBSim's own (frozen) fuel flow
-    at full power equals c P_max.
-    """
-    p = spec.propulsion
-    p_max = p.max_power_w
-    rated = propeller.rated_rpm * p.gear_ratio
-    stroke = MEAN_PISTON_SPEED_RATED / (2 * rated / 60)
-    cylinders = 1 if p_max < 8e3 else 2 if p_max < 45e3 else 4 if p_max < 180e3 else 6
-    c_brake = p.sfc_kg_per_kwh / KILOWATT_HOUR
-    isfc = c_brake / GAGG_FERRAR_A
-    max_map = MAX_MAP_FRACTION * FGPISTON_STANDARD_PRESSURE
-    min_map = MIN_MAP_FRACTION * FGPISTON_STANDARD_PRESSURE
-    trial = PistonEngineModel(
-        max_power_w=p_max, rated_rpm=rated, idle_rpm=IDLE_RPM_FRACTION * rated, displacement_m3=1.0,
-        cylinders=cylinders, bore_m=0.0, stroke_m=stroke, compression_ratio=COMPRESSION_RATIO,
-        volumetric_efficiency=VOLUMETRIC_EFFICIENCY, max_manifold_pressure_pa=max_map,
-        min_manifold_pressure_pa=min_map, static_fmep_pa=0.0, dynamic_fmep_pa_per_mps=0.0,
-        indicated_sfc_kg_per_j=isfc, brake_sfc_kg_per_j=c_brake, fuel_air_ratio=BEST_POWER_FUEL_AIR)
-    # every term is proportional to displacement: size it for the indicated power, then
-    # give friction what pumping leaves of the Gagg-Ferrar allowance 0.132 P_max
-    ind_per_m3, pump_per_m3, _ = (float(t) for t in _piston_terms(trial, 0.0, rated, 1.0))
-    displacement = GAGG_FERRAR_A * p_max / ind_per_m3
-    friction_w = displacement * (ind_per_m3 + pump_per_m3) - p_max
-    if friction_w <= 0:
-        raise GenerationError(f"{spec.name}: pumping loss alone exceeds the Gagg-Ferrar friction "
-                              "allowance; the FGPiston settings are inconsistent")
-    fmep_total = friction_w / HORSEPOWER * 4 * FGPISTON_HP_CONSTANT / (displacement * rated)
-    mps_rated = _mean_piston_speed_fps(rated, stroke / INCH) * FOOT
-    bore = math.sqrt(4 * displacement / (cylinders * math.pi * stroke))
-    return PistonEngineModel(**{
-        **trial.__dict__, "displacement_m3": displacement, "bore_m": bore,
-        "static_fmep_pa": STATIC_FMEP_FRACTION * fmep_total,
-        "dynamic_fmep_pa_per_mps": (1 - STATIC_FMEP_FRACTION) * fmep_total / mps_rated})
-
-
-# =============================================================================================
-# Electric motor and battery
-# =============================================================================================
-
-
-@dataclass(frozen=True)
-class ElectricMotorModel:
-    """JSBSim's FGElectric: shaft power = throttle x rated power at any rpm."""
-
-    max_power_w: float  # rated shaft power [W]
-    rated_rpm: float  # motor rpm at full throttle and maximum level speed [rpm]
-    efficiency: float  # battery-to-shaft (motor and controller) [-]
-
-
-@dataclass(frozen=True)
-class BatteryModel:
-    """An ideal pack at constant nominal voltage: energy used = integral of shaft power / efficiency.
-
-    No discharge curve is modelled, so charge = energy / nominal voltage and the book's capacity
-    and C-rate arithmetic (ch. 6) hold exactly.
-    """
-
-    energy_j: float  # nominal stored energy [J]
-    usable_energy_j: float  # energy that may be drawn before the throttle is cut [J]
-    voltage_v: float  # nominal (and modelled) pack voltage [V]
-
-    @property
-    def capacity_ah(self) -> float:
-        """Nominal capacity [A h]."""
-        return self.energy_j / (self.voltage_v * HOUR)
-
-
-# =============================================================================================
-# The whole propulsion system
-# =============================================================================================
-
-
-@dataclass(frozen=True)
-class PropulsionModel:
-    """Everything the JSBSim propulsion files are written from."""
-
-    name: str  # the aircraft name [-]
-    type: str  # "piston" or "electric"
-    propeller: PropellerModel
-    piston: PistonEngineModel | None
-    motor: ElectricMotorModel | None
-    battery: BatteryModel | None
-    fuel_kg: float  # usable fuel in the single tank [kg]
-
-    @property
-    def is_electric(self) -> bool:
-        return self.type == "electric"
-
-
-@functools.lru_cache(maxsize=64)
-def build_propulsion(spec: AircraftSpec) -> PropulsionModel:
-    """Design the propeller and the engine (or motor and battery) for a spec (cached per spec)."""
-    bare = design_propeller(spec)
-    p = spec.propulsion
-    if p.is_electric:
-        steady = _steady_state_inertia_kgm2(bare, lambda _rpm: p.max_power_w)
-    else:
-        engine = design_piston_engine(spec, bare)
-        steady = _steady_state_inertia_kgm2(
-            bare, lambda rpm: float(piston_power_w(engine, 0.0, rpm * p.gear_ratio, 1.0)))
-    prop = dataclasses.replace(bare, ixx_kgm2=max(bare.ixx_physical_kgm2, steady),
-                               ixx_steady_state_kgm2=steady)
-    if p.is_electric:
-        b = p.battery
-        return PropulsionModel(
-            name=spec.name, type="electric", propeller=prop, piston=None,
-            motor=ElectricMotorModel(max_power_w=p.max_power_w, rated_rpm=prop.rated_rpm * p.gear_ratio,
-                                     efficiency=p.motor_efficiency),
-            battery=BatteryModel(energy_j=b.energy_wh * WATT_HOUR,
-                                 usable_energy_j=b.energy_wh * b.usable_fraction * WATT_HOUR,
-                                 voltage_v=b.voltage_v),
-            fuel_kg=0.0)
-    return PropulsionModel(name=spec.name, type="piston", propeller=prop,
-                           piston=engine, motor=None, battery=None,
-                           fuel_kg=spec.mass.fuel_kg)
-
-
-# =============================================================================================
-# What the book side needs
-# =============================================================================================
-
-
-def brake_sfc_kg_per_kwh(spec: AircraftSpec) -> float:
-    """The brake specific fuel consumption the generated aircraft burns [kg/kWh].
-
-    The fuel system draws c x max(P_brake, 0) with c the spec's ``sfc_kg_per_kwh``, at every
-    power, altitude and rpm: this is the book's c (eq. 4.7) exactly.
-    """
-    if spec.propulsion.is_electric:
-        raise ValueError(f"{spec.name} is electric: it burns no fuel")
-    return float(spec.propulsion.sfc_kg_per_kwh)
-
-
-def fuel_flow_kgps(spec: AircraftSpec, shaft_power_w: ArrayLike) -> np.ndarray | float:
-    """Fuel mass flow the generated fuel system draws at a brake power [kg/s] (eq. 4.7 / g)."""
-    c = brake_sfc_kg_per_kwh(spec) / KILOWATT_HOUR
-    out = c * np.maximum(np.asarray(shaft_power_w, dtype=float), 0.0)
-    return float(out) if np.ndim(out) == 0 else out
+    steady = _steady_state_inertia_kgm2(bare, engine_power_w)
+    return dataclasses.replace(bare, ixx_kgm2=max(bare.ixx_physical_kgm2, steady), ixx_steady_state_kgm2=steady)
 
 
 @dataclass(frozen=True)
@@ -910,28 +700,24 @@ class OperatingPoint:
     helical_tip_mach: float  # [-]
 
 
-def operating_point(spec: AircraftSpec, airspeed_mps: float, altitude_m: float = 0.0,
-                    throttle: float = 1.0) -> OperatingPoint:
-    """Solve the rpm where engine and propeller torques balance [steady state].
+def solve_operating_point(prop: PropellerModel, gear_ratio: float, engine_power_w: Callable[[float], float],
+                          airspeed_mps: float, altitude_m: float, throttle: float) -> OperatingPoint:
+    """Solve the rpm where the engine's and the propeller's torques balance [steady state].
 
-    Piston: :func:`piston_power_w` against the propeller's C_P; electric: throttle x rated power
-    (FGElectric is a constant-power source).
+    ``engine_power_w`` maps propeller rpm to the engine's shaft power [W] at this altitude and
+    throttle; ``gear_ratio`` is engine rpm / propeller rpm [-].
+
+    Raises
+    ------
+    ValueError
+        When no rpm between 5 % and 4 times the rated one balances.
     """
-    model = build_propulsion(spec)
-    prop = model.propeller
     atm = isa(altitude_m)
     rho = float(atm.density_kgm3)
-    gear = spec.propulsion.gear_ratio
     v = float(airspeed_mps)
-    if model.is_electric:
-        def engine_power(prop_rpm: float) -> float:
-            return throttle * model.motor.max_power_w
-    else:
-        def engine_power(prop_rpm: float) -> float:
-            return float(piston_power_w(model.piston, altitude_m, prop_rpm * gear, throttle))
 
     def balance(prop_rpm: float) -> float:
-        return engine_power(prop_rpm) - prop.shaft_power_w(v, prop_rpm, rho)
+        return engine_power_w(prop_rpm) - prop.shaft_power_w(v, prop_rpm, rho)
 
     hi = prop.rated_rpm * 4.0
     lo = prop.rated_rpm * 0.05
@@ -942,28 +728,5 @@ def operating_point(spec: AircraftSpec, airspeed_mps: float, altitude_m: float =
     thrust = float(prop.thrust_n(v, rpm, rho))
     j = v / (rpm / 60 * prop.diameter_m)
     tip = math.hypot(math.pi * prop.diameter_m * rpm / 60, v) / float(atm.speed_of_sound_mps)
-    return OperatingPoint(v, altitude_m, throttle, rpm * gear, rpm, power, thrust, j,
+    return OperatingPoint(v, altitude_m, throttle, rpm * gear_ratio, rpm, power, thrust, j,
                           float(prop.efficiency(j)), tip)
-
-
-def shaft_power_available_w(spec: AircraftSpec, altitude_m: float,
-                            airspeed_mps: float | None = None) -> float:
-    """Full-throttle shaft power of the generated engine [W].
-
-    Parameters
-    ----------
-    spec
-        The aircraft spec.
-    altitude_m
-        ISA geometric altitude [m].
-    airspeed_mps
-        None: at the rated rpm (the lapse law: Gagg-Ferrar 1.132 sigma - 0.132 for the piston,
-        within a few tenths of a percent; none for electric). A true airspeed [m/s]: at the rpm
-        where the fixed-pitch propeller and the engine balance there.
-    """
-    if airspeed_mps is not None:
-        return operating_point(spec, airspeed_mps, altitude_m, 1.0).shaft_power_w
-    model = build_propulsion(spec)
-    if model.is_electric:
-        return model.motor.max_power_w
-    return float(piston_power_w(model.piston, altitude_m, model.piston.rated_rpm, 1.0))

@@ -1,0 +1,169 @@
+"""What a propulsion kind is: the protocol every kind module implements, and the small frozen
+types its hooks return.
+
+A kind (:mod:`uavflight.propulsion.piston`, :mod:`uavflight.propulsion.electric`) is one small
+class with a ``kind`` name, in the spirit of hapsira's propagators (each a class with ``kind``
+and ``propagate``): it owns its spec section's meaning, its JSBSim files (through the writer
+module it names), its start and stop, its energy bookkeeping (fuel or battery) and its book
+quantities. The stages that follow the spec ask the kind instead of branching on the type.
+
+These types live apart from :mod:`uavflight.propulsion` (which holds the registry) so that the
+kind modules can import them without importing the package that imports them.
+
+Every flying hook speaks JSBSim's units, as JSBSim's properties do: a setting is a pair
+``(property, value)``, applied in order; an end condition is ``(property, op, value)`` with
+``op`` one of ``ge``, ``le``, ``gt``, ``lt``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..fdm import Channel
+    from ..fields import Checker
+    from ..predict import BookAircraft, BookPrediction
+    from ..results import FlightResult, TimeHistory
+    from ..spec import AircraftSpec
+
+#: Properties to set, in order, with their values in JSBSim's units.
+Sets = tuple[tuple[str, float], ...]
+#: An end condition: (property, op, value), op one of "ge", "le", "gt", "lt"; value in the
+#: property's unit.
+EndCondition = tuple[str, str, float]
+
+
+@dataclass(frozen=True)
+class BookRangeEndurance:
+    """A kind's range and endurance by the book, with the note that says how they were taken."""
+
+    range_m: float  # [m]
+    endurance_s: float  # [s]
+    fuel_fraction: float | None  # eq. 4.13; None where no fuel is burnt [-]
+    note: str
+
+
+@dataclass(frozen=True)
+class CruiseRow:
+    """The numbers of one cruise comparison row; :func:`uavflight.compare.compare_cruise` adds
+    the condition and the verdict."""
+
+    quantity: str
+    unit: str
+    simulated: float
+    book_spec: float | None
+    book_as_flown: float | None
+    tolerance: float  # on |simulated / book_as_flown - 1| [-]
+    note: str
+    spec_tolerance: float | None = None  # on |simulated / book_spec - 1|, where it is checked [-]
+
+
+@dataclass(frozen=True)
+class RangeChart:
+    """The report's range chart (book fig. 4.4) for a kind: the arguments of
+    :func:`uavflight.plots.range_chart` and the caption, or ``args`` None and why it is not drawn."""
+
+    caption: str
+    args: tuple[float, ...] | None
+    reason: str = ""
+
+
+class PropulsionSection(Protocol):
+    """A kind's validated ``propulsion:`` section of the spec (a frozen dataclass)."""
+
+    type: str  # the kind's name, the spec's ``propulsion.type``
+
+
+class PropulsionModel(Protocol):
+    """Everything a kind's JSBSim propulsion files are written from (a frozen dataclass)."""
+
+    name: str  # the aircraft's name
+    type: str  # the kind's name
+
+
+class BookPropulsion(Protocol):
+    """A kind's constants and formulas for the book's equations (a frozen dataclass)."""
+
+    kind: str
+    lapse_source: str  # how full-throttle power falls with altitude, as the prediction's notes say it
+
+    def power_lapse(self, sigma: float) -> float:
+        """Full-throttle shaft power over its sea-level value at density ratio ``sigma`` [-]."""
+        ...
+
+    def range_endurance(self, a: BookAircraft, density_kgm3: float, cl_min_power: float,
+                        max_lift_to_drag: float, speed_max_lift_to_drag_mps: float) -> BookRangeEndurance:
+        """Range at (L/D)max and endurance at ``cl_min_power``, at ``density_kgm3`` [kg/m^3]."""
+        ...
+
+
+class PropulsionKind(Protocol):
+    """A propulsion kind: one small class per kind module, registered by its ``kind`` name.
+
+    Spec
+        ``required_keys`` and ``optional_keys`` are its ``propulsion:`` keys besides ``type``;
+        :meth:`check_section` reads their values. ``fuel_refused`` is None when the kind carries
+        fuel (``mass.fuel_kg`` then required), else why ``mass.fuel_kg`` does not apply.
+    Models and files
+        :meth:`build` designs its models; ``xml_writer`` names the module under
+        :mod:`uavflight.jsbsim_xml` that writes its files (``write(spec, model, thrust_location_m,
+        tank_location_m)``), imported when a file is written so that the writers, which read the
+        models, are not imported by them.
+    Flying
+        Settings and end conditions in JSBSim's units (see :mod:`uavflight.propulsion.protocol`).
+    Book, comparison and report
+        Its book quantities, its rows of the cruise comparison and of the report.
+    """
+
+    kind: str
+    required_keys: tuple[str, ...]
+    optional_keys: tuple[str, ...]
+    fuel_refused: str | None
+    xml_writer: str
+    spinup_s: float  # run at the initial condition before the first trim [s]
+    counter_prop: str | None  # the energy counter a mid-flight trim resets and the flight restores
+    reset_counters_prop: str | None  # set 1 for one step after a trim to zero the counters
+    energy_word: str  # "the usable {energy_word} was gone"
+    stored_energy_word: str  # "the {stored_energy_word} was already down to ..."
+    energy_out_message: str  # the message of :meth:`energy_out`
+    starts_running: bool  # an initialisation file declares the engine running (<running>)
+
+    def check_section(self, c: Checker, m: Mapping[str, Any], path: str) -> PropulsionSection | None: ...
+
+    def build(self, spec: AircraftSpec) -> PropulsionModel: ...
+
+    @property
+    def channels(self) -> tuple[Channel, ...]: ...
+
+    def start(self, throttle: float) -> Sets: ...
+
+    def restart(self) -> Sets: ...
+
+    def stop(self) -> Sets: ...
+
+    def hold_counters(self, hold: bool) -> Sets: ...
+
+    def energy_out(self, spec: AircraftSpec) -> EndCondition: ...
+
+    def reserve_reached(self, spec: AircraftSpec, fraction: float) -> EndCondition: ...
+
+    def energy_figures(self, history: TimeHistory) -> dict[str, float]: ...
+
+    def cruise_energy_figures(self, history: TimeHistory, time_s: np.ndarray, shaft_energy_j: float,
+                              lift_to_drag: np.ndarray) -> dict[str, float]: ...
+
+    def endurance_estimate_s(self, spec: AircraftSpec, shaft_power_w: float) -> float: ...
+
+    def book_propulsion(self, spec: AircraftSpec) -> BookPropulsion: ...
+
+    def cruise_comparisons(self, book_ac: BookAircraft, figures: Mapping[str, float],
+                           spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]: ...
+
+    def spec_rows(self, spec: AircraftSpec, num: Callable[[float], str]) -> list[tuple[str, str]]: ...
+
+    def range_chart(self, cruise: FlightResult | None, book_ac: BookAircraft,
+                    prediction: BookPrediction) -> RangeChart: ...

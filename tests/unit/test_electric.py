@@ -1,0 +1,108 @@
+"""The electric kind without JSBSim: the motor without lapse, the battery, and the flying hooks in
+JSBSim's units as the flight sets them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from uavflight import propulsion as pm
+from uavflight.propulsion.electric import ELECTRIC
+from uavflight.results import TimeHistory
+from uavflight.spec import load_spec
+
+
+def spec_of(name: str):
+    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
+
+
+def test_electric_has_no_lapse_and_a_battery():
+    spec = spec_of("electric")
+    m = pm.build_propulsion(spec)
+    assert pm.shaft_power_available_w(spec, 4000.0) == spec.propulsion.max_power_w
+    b = spec.propulsion.battery
+    assert m.battery.usable_energy_j == pytest.approx(b.energy_wh * b.usable_fraction * 3600.0)
+    assert m.battery.capacity_ah == pytest.approx(b.energy_wh / b.voltage_v)
+
+
+# ------------------------------------------------------------------------- the flying hooks
+# The values are those maneuvers.py and flighttest/ set today (_start_propulsion,
+# _hold_energy_counters, _reset_energy_counters, BATTERY_CHANNELS, _energy_out, _reserve_reached,
+# the ENERGY_J restore around a mid-flight trim, segment_figures, _endurance_estimate_s).
+
+
+def test_start_is_the_throttle_and_nothing_restarts_or_stops():
+    assert ELECTRIC.start(0.5) == (("fcs/throttle-cmd-norm", 0.5),)
+    assert ELECTRIC.restart() == ELECTRIC.stop() == ()
+    assert ELECTRIC.spinup_s == 2.0 and not ELECTRIC.starts_running
+
+
+def test_the_battery_counter_is_held_through_trim_reset_after_it_and_restored_mid_flight():
+    assert ELECTRIC.hold_counters(True) == (("systems/battery/hold", 1.0),)
+    assert ELECTRIC.hold_counters(False) == (("systems/battery/hold", 0.0),)
+    assert ELECTRIC.reset_counters_prop == "systems/battery/reset"
+    assert ELECTRIC.counter_prop == "systems/battery/energy-used-j"
+
+
+def test_channels_are_the_battery_state():
+    assert [(c.name, c.prop, c.to_si) for c in ELECTRIC.channels] == [
+        ("battery_energy_used_j", "systems/battery/energy-used-j", 1.0),
+        ("battery_state_of_charge", "systems/battery/state-of-charge", 1.0),
+        ("battery_power_w", "systems/battery/power-drawn-w", 1.0),
+        ("battery_current_a", "systems/battery/current-a", 1.0),
+        ("battery_voltage_v", "systems/battery/voltage-v", 1.0),
+    ]
+
+
+@pytest.mark.parametrize("fraction", [0.0, 0.2, 0.35])
+def test_end_conditions_on_the_energy_used_in_joules(fraction):
+    spec = spec_of("electric")
+    usable = spec.propulsion.battery.usable_energy_j
+    assert ELECTRIC.energy_out(spec) == ("systems/battery/energy-used-j", "ge", usable)
+    assert ELECTRIC.reserve_reached(spec, fraction) == ("systems/battery/energy-used-j", "ge",
+                                                        usable * (1.0 - fraction))
+    assert (ELECTRIC.energy_word, ELECTRIC.stored_energy_word, ELECTRIC.energy_out_message) == (
+        "energy", "battery energy", "the usable battery energy ran out")
+
+
+def _history(m: int = 40) -> TimeHistory:
+    rng = np.random.default_rng(11)
+    return TimeHistory({"time_s": np.linspace(5.0, 3000.0, m), "battery_energy_used_j": np.linspace(1e3, 4e5, m),
+                        "battery_power_w": 140 + rng.normal(0, 3, m), "drag_n": 6 + rng.normal(0, 0.1, m),
+                        "tas_mps": 17 + rng.normal(0, 0.1, m), "lift_n": np.full(m, 62.0)})
+
+
+def test_energy_figures_are_the_battery_energy_drawn():
+    h = _history()
+    used = h["battery_energy_used_j"]
+    assert ELECTRIC.energy_figures(h) == {"energy_used_j": float(used[-1] - used[0])}
+
+
+def test_cruise_energy_figures_are_the_counted_and_integrated_energy_and_time_means():
+    h = _history()
+    t = h["time_s"] - h["time_s"][0]
+    ld = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
+    f = ELECTRIC.cruise_energy_figures(h, t, 3.5e5, ld)
+    assert f == {
+        "energy_used_j": float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0]),
+        "battery_energy_j": float(np.trapezoid(h["battery_power_w"], t)),
+        "lift_to_drag": float(np.trapezoid(ld, t) / t[-1]),  # the weight is constant: a time mean
+        "mean_drag_power_w": float(np.trapezoid(h["drag_n"] * h["tas_mps"], t) / t[-1]),
+    }
+    assert list(f) == ["energy_used_j", "battery_energy_j", "lift_to_drag", "mean_drag_power_w"]
+
+
+def test_endurance_estimate_is_usable_energy_times_motor_efficiency_over_power():
+    spec = spec_of("electric")
+    p = spec.propulsion
+    assert ELECTRIC.endurance_estimate_s(spec, 150.0) == p.battery.usable_energy_j * p.motor_efficiency / 150.0
+
+
+def test_book_quantities_are_the_battery_and_no_lapse():
+    spec = spec_of("electric")
+    b = ELECTRIC.book_propulsion(spec)
+    assert (b.usable_energy_j, b.motor_efficiency) == (spec.propulsion.battery.usable_energy_j,
+                                                       spec.propulsion.motor_efficiency)
+    assert b.power_lapse(0.3) == 1.0 and b.lapse_source == "power lapse: none (electric)"

@@ -1,0 +1,106 @@
+"""The fixed-pitch propeller without JSBSim: its tables, its design point, its inertia."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from uavflight import propulsion as pm
+from uavflight.errors import GenerationError
+from uavflight.spec import load_spec
+
+AIRCRAFT = sorted(p.stem for p in (Path(__file__).parents[2] / "aircraft").glob("*.yaml"))
+
+
+def spec_of(name: str):
+    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_eta_at_design_advance_ratio_is_the_spec_eta(name):
+    # the requirement is 3 %; the tables are scaled to give it exactly
+    spec = spec_of(name)
+    prop = pm.build_propulsion(spec).propeller
+    eta = prop.efficiency(prop.design_advance_ratio)
+    assert eta == pytest.approx(spec.propulsion.propeller.efficiency, rel=1e-6), (
+        f"eta(J_d) {eta:.4f} vs spec {spec.propulsion.propeller.efficiency}")
+    assert 0.55 <= prop.installation_factor <= 1.15
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_propeller_curves_are_physical(name):
+    prop = pm.build_propulsion(spec_of(name)).propeller
+    j = np.asarray(prop.advance_ratio)
+    ct = np.asarray(prop.thrust_coefficient_table)
+    cp = np.asarray(prop.power_coefficient_table)
+    assert j[0] == 0.0 and ct[0] > 0 and cp[0] > 0, "static thrust region"
+    j0 = prop.zero_thrust_advance_ratio
+    assert prop.design_advance_ratio < j0
+    assert ct[-1] < 0 and cp[-1] < 0, "windmilling at high J"
+    beyond = j > j0
+    assert np.all(ct[beyond] < 0)
+    eta = np.asarray(prop.efficiency(np.linspace(0, j0, 200)))
+    assert eta[0] == 0.0 and eta.max() < 0.95
+    # fall-off away from the design point, on both sides
+    jd, eta_d = prop.design_advance_ratio, prop.efficiency(prop.design_advance_ratio)
+    assert prop.efficiency(0.5 * jd) < eta_d - 0.05
+    assert prop.efficiency(0.5 * (jd + j0) + 0.5 * (j0 - jd) * 0.5) < eta_d
+    assert prop.efficiency(j0) < 0.2
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_eta_below_the_actuator_disk_limit(name):
+    # momentum theory: eta <= 2 / (1 + sqrt(1 + 8 C_T / (pi J^2))) (Glauert)
+    prop = pm.build_propulsion(spec_of(name)).propeller
+    j = np.linspace(0.05, prop.zero_thrust_advance_ratio * 0.98, 60)
+    ct = np.asarray(prop.thrust_coefficient(j))
+    ideal = 2.0 / (1.0 + np.sqrt(1.0 + 8.0 * ct / (math.pi * j**2)))
+    assert np.all(np.asarray(prop.efficiency(j)) <= ideal + 1e-9)
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_full_throttle_rpm_is_sensible(name):
+    spec = spec_of(name)
+    model = pm.build_propulsion(spec)
+    prop = model.propeller
+    rated_engine = prop.rated_rpm * spec.propulsion.gear_ratio
+    for v in (prop.design_speed_mps, 0.5 * (prop.design_speed_mps + prop.max_level_speed_mps),
+              prop.max_level_speed_mps):
+        op = pm.operating_point(spec, v, 0.0, 1.0)
+        assert op.engine_rpm <= 1.02 * rated_engine, f"{v:.1f} m/s: {op.engine_rpm:.0f} rpm"
+        assert op.helical_tip_mach < 0.85
+
+
+def test_bem_static_and_windmill_signs():
+    ct, cp = pm.bem_coefficients([0.0, 0.5, 2.0], pitch_ratio=0.8, chord_scale=1.0, blades=2)
+    assert ct[0] > ct[1] > 0 > ct[2]
+    assert cp[0] > 0 > cp[2]
+
+
+def test_design_speed_defaults_to_max_l_over_d():
+    spec = spec_of("sentinel")  # no design_speed_mps in the file
+    w, s = spec.gross_weight_n, spec.wing.area_m2
+    k = math.pi * spec.wing.aspect_ratio * spec.wing.oswald_efficiency * spec.drag.cd0
+    assert pm.design_speed_mps(spec) == pytest.approx(math.sqrt(2 * w / (1.225 * s)) * k**-0.25, rel=1e-12)
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_inertia_at_least_the_trim_steady_state_minimum(name):
+    prop = pm.build_propulsion(spec_of(name)).propeller
+    assert prop.ixx_kgm2 >= prop.ixx_steady_state_kgm2 > 0
+    assert prop.ixx_kgm2 >= prop.ixx_physical_kgm2 > 0
+
+
+def test_unreachable_efficiency_is_a_generation_error():
+    spec = spec_of("sentinel")
+    bad = dataclasses.replace(spec, propulsion=dataclasses.replace(
+        spec.propulsion, propeller=dataclasses.replace(spec.propulsion.propeller, efficiency=0.92,
+                                                       diameter_m=0.4)))
+    with pytest.raises(GenerationError, match="propeller"):
+        pm.build_propulsion(bad)
+
+
