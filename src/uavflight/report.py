@@ -31,9 +31,10 @@ from pathlib import Path
 import numpy as np
 
 from .predict import BookPrediction
+from .propulsion import kind_of
 from .results import Comparison, FlightResult, MissionResult, Progress
 from .spec import NAME_PATTERN
-from .units import HOUR, WATT_HOUR
+from .units import HOUR
 
 log = logging.getLogger(__name__)
 
@@ -211,28 +212,11 @@ def figure_plan(result: MissionResult) -> list[FigurePlan]:
                    "generated, with C_Lmax and the JSBSim trim points.",
                    lambda: plots.aero_coefficients(aero, trims)),
     ]
-    cruise = result.flights.get("cruise")
-    if result.spec.propulsion.is_electric:
-        plan.append(FigurePlan("range_chart", "", None, "not drawn for an electric aircraft: its weight does not "
-                               "change, so the Breguet range chart (fig. 4.4) does not apply"))
-    else:
-        f = cruise.figures if cruise is not None else {}
-        keys = ("propeller_efficiency", "sfc_per_m", "lift_to_drag", "range_m", "weight_start_n", "weight_end_n")
-        if cruise is not None and cruise.ok and all(k in f for k in keys) and _fine(*(f[k] for k in keys)):
-            eta, c, ld = f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"]
-            ratio = f["weight_end_n"] / f["weight_start_n"]
-            plan.append(FigurePlan("range_chart", "Breguet range against W_final/W_takeoff (book fig. 4.4, eq. "
-                                   "4.12) with the eta, c and L/D flown in the cruise, the book's L/D 5-20 "
-                                   "beside the aircraft's own; the star is the simulated range.",
-                                   lambda: plots.range_chart(ld, eta, c, f["range_m"], ratio)))
-        else:
-            p = result.prediction
-            why = "the cruise did not complete" if cruise is None or not cruise.ok else "cruise figures missing"
-            plan.append(FigurePlan("range_chart", f"Breguet range against W_final/W_takeoff (book fig. 4.4, eq. "
-                                   f"4.12) with the spec's eta, c and the book (L/D)max; {why}, so no "
-                                   f"simulated point.",
-                                   lambda: plots.range_chart(p.max_lift_to_drag, book_ac.propeller_efficiency,
-                                                             book_ac.sfc_per_m)))
+    # the range chart is the propulsion kind's: Breguet's for a fuel burner, none where the weight is constant
+    chart = kind_of(result.spec).range_chart(result.flights.get("cruise"), book_ac, result.prediction)
+    args = chart.args
+    plan.append(FigurePlan("range_chart", chart.caption,
+                           None if args is None else (lambda: plots.range_chart(*args)), chart.reason))
     plan.append(FigurePlan("mission_histories", "Time histories of the flown segments: altitude, true airspeed, "
                            "angle of attack, throttle, fuel or battery state of charge and distance.",
                            lambda: plots.mission_histories(result.flights)))
@@ -338,7 +322,7 @@ def comparison_rows(comparisons: Sequence[Comparison]) -> list[tuple[str, ...]]:
 
 def _aircraft_rows(result: MissionResult) -> list[tuple[str, str]]:
     s = result.spec
-    w, m, p = s.wing, s.mass, s.propulsion
+    w, m = s.wing, s.mass
     doc = result.to_json()
     rows = [
         ("name", s.name),
@@ -352,15 +336,8 @@ def _aircraft_rows(result: MissionResult) -> list[tuple[str, str]]:
         ("C_D0", num(s.drag.cd0)),
         ("mass: gross (empty + payload + fuel)",
          f"{num(m.gross_kg)} kg ({num(m.empty_kg)} + {num(m.payload_kg)} + {num(m.fuel_kg)})"),
-        ("propulsion", f"{p.type}, {num(p.max_power_w / 1000)} kW at sea level"),
-        ("propeller", f"{num(p.propeller.diameter_m)} m, eta {num(p.propeller.efficiency)}"),
     ]
-    if p.is_electric and p.battery is not None:
-        rows.append(("battery", f"{num(p.battery.energy_wh)} Wh x {num(p.battery.usable_fraction)} usable "
-                                f"({num(p.battery.usable_energy_j / WATT_HOUR)} Wh), "
-                                f"{num(p.battery.voltage_v)} V; motor efficiency {num(p.motor_efficiency)}"))
-    elif p.sfc_kg_per_kwh is not None:
-        rows.append(("specific fuel consumption c", f"{num(p.sfc_kg_per_kwh)} kg/kWh"))
+    rows += kind_of(s).spec_rows(s, num)  # propulsion, propeller, and the kind's energy constants
     return rows
 
 
