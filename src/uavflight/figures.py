@@ -87,10 +87,11 @@ def ceilings_from_rates(altitudes_m: list[float], max_rates_mps: list[float],
 
 
 def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
-    """Range, endurance and the as-flown averages the Breguet check needs, from a history.
+    """Range, endurance and the as-flown averages the book's range check needs, from a history.
 
-    eta = int(T V) / int(P_e); c = fuel weight / int(P_e) (eq. 4.7 integrated); L/D weighted by
-    d(ln W), the weighting under which eq. 4.12 with a constant L/D reproduces the integral.
+    eta = int(T V) / int(P_e); the fuel or energy used, its constant (c = fuel weight / int(P_e),
+    eq. 4.7 integrated) and the mean L/D are the propulsion kind's
+    (:meth:`uavflight.propulsion.PropulsionKind.cruise_energy_figures`).
     """
     t = h["time_s"] - h["time_s"][0]
     v = h["tas_mps"]
@@ -117,20 +118,9 @@ def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
         "cl_mean": float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
         "advance_ratio_mean": float(np.mean(h["advance_ratio"])),
     }
-    if ac.electric:
-        fig["energy_used_j"] = float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0])
-        fig["battery_energy_j"] = float(np.trapezoid(h["battery_power_w"], t))
-        fig["lift_to_drag"] = float(np.trapezoid(lift_to_drag, t) / t[-1])
-        fig["mean_drag_power_w"] = float(np.trapezoid(h["drag_n"] * v, t) / t[-1])
-    else:
-        fuel_used = float(h["fuel_kg"][0] - h["fuel_kg"][-1])
-        fig["fuel_used_kg"] = fuel_used
-        fig["sfc_per_m"] = fuel_used * u.G0 / shaft_energy if shaft_energy > 0 else math.nan
-        ln_w = np.log(w)
-        d_ln_w = -np.diff(ln_w)
-        mid = 0.5 * (lift_to_drag[1:] + lift_to_drag[:-1])
-        fig["lift_to_drag"] = float(np.sum(mid * d_ln_w) / np.sum(d_ln_w)) if np.sum(d_ln_w) > 0 \
-            else float(np.mean(lift_to_drag))
+    # the energy part is the propulsion kind's: fuel and c, or battery energy (the L/D average too,
+    # since the weighting that makes the book's range exact depends on whether the weight falls)
+    fig.update(ac.propulsion_kind.cruise_energy_figures(h, t, shaft_energy, lift_to_drag))
     return fig
 
 
