@@ -27,6 +27,7 @@ from uavflight import book, predict
 from uavflight.atmosphere import density
 from uavflight.fdm import captured_console
 from uavflight.generate import generate_aircraft
+from uavflight.propulsion import kind_of
 from uavflight.spec import load_spec
 from uavflight.units import DEGREE, FOOT, G0, INCH, POUND_FORCE, PSF, SLUG, SLUG_SQUARE_FOOT
 
@@ -154,15 +155,13 @@ def _trim_level(f, spec, h_m: float, v_mps: float) -> tuple[bool, str]:
         f.run_ic()
 
     ic()
-    f["fcs/throttle-cmd-norm"] = 0.5
-    if spec.propulsion.type == "electric":  # FGElectric starts at 0 rpm: spin up, then re-IC
-        for _ in range(round(2.0 / DT_S)):
+    kind = kind_of(spec)
+    for prop, value in kind.start(0.5):  # after run_ic, which re-initialises the engines
+        f[prop] = value
+    if kind.spinup_s > 0:  # FGElectric starts at 0 rpm: spin up, then re-IC
+        for _ in range(round(kind.spinup_s / DT_S)):
             f.run()
         ic()
-    else:  # engine start after run_ic, which re-initialises the engines
-        f["fcs/mixture-cmd-norm"] = 1.0
-        f["propulsion/magneto_cmd"] = 3
-        f["propulsion/set-running"] = -1
     with captured_console() as console:
         try:
             f["simulation/do_simple_trim"] = 1

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from uavflight import propulsion as pm
-from uavflight.jsbsim_xml.propulsion import ignition, propulsion_xml
+from uavflight.jsbsim_xml.propulsion import propulsion_xml
 from uavflight.propulsion.piston import _piston_terms
 from uavflight.spec import load_spec
 from uavflight.units import FOOT, HORSEPOWER, KILOWATT_HOUR, POUND_FORCE, POUND_MASS
@@ -85,10 +85,8 @@ class Tunnel:
         fdm["forces/hold-down"] = 1
         assert fdm.run_ic()
         fdm["atmosphere/wind-north-fps"] = -airspeed_mps / FOOT
-        fdm["fcs/throttle-cmd-norm"] = throttle
-        if spec.propulsion.type != "electric":
-            fdm["propulsion/magneto_cmd"] = 3
-            fdm["propulsion/set-running"] = -1
+        for prop, value in pm.kind_of(spec).start(throttle):  # the kind's start, after run_ic
+            fdm[prop] = value
 
     def run(self, seconds: float) -> None:
         for _ in range(round(seconds / self.fdm.get_delta_t())):
@@ -170,8 +168,8 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     spec = spec_of(name)
     model = pm.build_propulsion(spec)
     t = Tunnel(tunnel_root, spec, 0.6 * model.propeller.design_speed_mps, 1000.0, throttle=0.0)
-    for name, value in ignition(False):
-        t.fdm[name] = value
+    for prop, value in pm.PISTON.stop():
+        t.fdm[prop] = value
     t.run(20.0)
     assert t.fdm["propulsion/engine/set-running"] == 0  # (propulsion/set-running is write-only)
     rpm = t.fdm["propulsion/engine/engine-rpm"]
@@ -184,9 +182,8 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     assert t.shaft_power_w == pytest.approx(float(pumping) - friction, rel=0.005)
     assert t.thrust_n < 0  # the windmilling propeller drags
     # running again: FGPiston's own friction, none added on top
-    for name, value in ignition(True):
-        t.fdm[name] = value
-    t.fdm["propulsion/set-running"] = -1
+    for prop, value in pm.PISTON.restart():
+        t.fdm[prop] = value
     t.fdm["fcs/throttle-cmd-norm"] = 0.5
     t.run(2.0)
     assert t.fdm["propulsion/engine/set-running"] == 1 and t.shaft_power_w > 0  # it runs and drives
@@ -313,10 +310,8 @@ def flight(root: Path, spec, airspeed_mps: float, altitude_m: float = 1000.0) ->
     fdm["ic/terrain-elevation-ft"] = altitude_m / FOOT - 1000.0
     fdm["ic/vt-fps"] = airspeed_mps / FOOT
     assert fdm.run_ic()
-    fdm["fcs/throttle-cmd-norm"] = 0.5
-    if spec.propulsion.type != "electric":
-        fdm["propulsion/magneto_cmd"] = 3
-        fdm["propulsion/set-running"] = -1
+    for prop, value in pm.kind_of(spec).start(0.5):
+        fdm[prop] = value
     return fdm
 
 
@@ -356,12 +351,14 @@ def test_battery_counts_through_trim_and_reset(generated):
     fdm["fcs/throttle-cmd-norm"] = 0.5
     again = fly(20.0)
     assert fdm["systems/battery/energy-used-j"] == pytest.approx(again, rel=0.005)
-    fdm["systems/battery/hold"] = 1
+    for prop, value in pm.ELECTRIC.hold_counters(True):
+        fdm[prop] = value
     held = fdm["systems/battery/energy-used-j"]
     fly(5.0)
     assert fdm["systems/battery/energy-used-j"] == held
-    fdm["systems/battery/hold"] = 0
-    fdm["systems/battery/reset"] = 1
+    for prop, value in pm.ELECTRIC.hold_counters(False):
+        fdm[prop] = value
+    fdm[pm.ELECTRIC.reset_counters_prop] = 1
     fdm.run()
     assert fdm["systems/battery/energy-used-j"] == 0.0
     assert fdm["systems/battery/reset"] == 0.0  # one-shot
