@@ -16,7 +16,8 @@ Battery
 Flying
     FGElectric has no starter and its propeller starts at rest after ``run_ic``, so the motor is
     run at the initial condition for :attr:`Electric.spinup_s` before the first trim; the battery
-    counter is held while JSBSim trims and reset after it, so only the flown energy counts.
+    counter is held while JSBSim trims and reset after it, so only the flown energy counts
+    (``docs/jsbsim-behaviour.md``, "Initial conditions and trim").
 Book
     The battery's usable energy and the motor efficiency (:class:`ElectricBook`), no power lapse,
     the weight constant (book ch. 6).
@@ -75,8 +76,8 @@ VOLTAGE_V = "systems/battery/voltage-v"  # the nominal voltage [V]
 BATTERY_AVAILABLE = "systems/battery/available"
 
 #: Motor run at the initial condition before the first trim: FGElectric has no starter and the
-#: propeller starts at rest, and trim's engine steady state fails until some hundred 1/120 s
-#: steps have spun it up (measured on the generated aircraft; the battery counter is held) [s].
+#: propeller starts at rest, and trim fails until some hundred 1/120 s steps have spun it up
+#: (``docs/jsbsim-behaviour.md``, "Initial conditions and trim"); the battery counter is held [s].
 SPINUP_S = 2.0
 
 # --- tolerances of the cruise comparison, each with its physical reason ----------------------
@@ -281,8 +282,8 @@ class Electric:
         )
 
     def start(self, throttle: float) -> Sets:
-        """After ``run_ic`` (which resets the engine, ``FGPropulsion::InitModel``): the throttle;
-        FGElectric runs whenever it has throttle."""
+        """After ``run_ic``, as every kind's (``docs/jsbsim-behaviour.md``, "Initial conditions and
+        trim"): the throttle; FGElectric turns its shaft whenever it has throttle."""
         return ((THROTTLE_CMD, throttle),)
 
     def restart(self) -> Sets:

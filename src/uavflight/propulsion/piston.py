@@ -446,12 +446,12 @@ class Piston:
         return (Channel("fuel_flow_kgps", FUEL_FLOW_KGPS),)
 
     def start(self, throttle: float) -> Sets:
-        """After ``run_ic``, which resets every engine (``FGFDMExec::RunIC`` re-initialises the
-        propulsion model, ``FGPropulsion::InitModel`` calls each engine's ``ResetToIC``): the
-        throttle, the mixture rich (the power system holds the fuel/air ratio), the ignition on,
-        and ``propulsion/set-running`` -1, ``FGPropulsion::InitRunning``'s start of every engine
-        (src/FGFDMExec.cpp, src/models/FGPropulsion.cpp). Without the magnetos FGPiston does not
-        run and trim reports the speed axis untrimmable."""
+        """After ``run_ic`` (engine settings made before it are lost: ``docs/jsbsim-behaviour.md``,
+        "Initial conditions and trim"): the throttle, the mixture rich (the power system holds the
+        fuel/air ratio), the ignition on, and ``propulsion/set-running`` -1, which starts every
+        engine (``FGPropulsion::InitRunning``, src/models/FGPropulsion.cpp). Without spark FGPiston
+        does not run (``FGPiston::doEngineStartup``, src/models/propulsion/FGPiston.cpp) and trim
+        then reports the speed axis untrimmable."""
         return ((THROTTLE_CMD, throttle), (MIXTURE_CMD, 1.0), *ignition(True), (SET_RUNNING, -1.0))
 
     def restart(self) -> Sets:
