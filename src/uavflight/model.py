@@ -37,12 +37,6 @@ class Aircraft:
         recorded channels and book quantities."""
         return kind_of(self.spec)
 
-    @property
-    def electric(self) -> bool:
-        """Whether the kind is the electric one; removed once maneuvers use the kind (maneuvers.py
-        and flighttest/plan.py, fly.py, export.py still branch on it)."""
-        return self.propulsion_kind.kind == "electric"
-
     @classmethod
     def generate(cls, spec: AircraftSpec, out_dir: Path) -> Aircraft:
         """Generate the JSBSim files for ``spec`` under ``out_dir`` and return the aircraft."""

@@ -71,11 +71,6 @@ def test_an_unknown_kind_is_a_clear_error():
         pm.kind_of(spec)
 
 
-def test_the_thin_electric_flag_follows_the_kind():
-    """Aircraft.electric stays only until maneuvers use the kind."""
-    assert aircraft_of("electric").electric and not aircraft_of("sentinel").electric
-
-
 def _cruise_history(spec, m: int = 60) -> TimeHistory:
     rng = np.random.default_rng(5)
     w = np.linspace(spec.mass.gross_kg, spec.mass.zero_fuel_kg + 0.4 * spec.mass.fuel_kg, m) * 9.80665
@@ -112,3 +107,30 @@ def test_the_cruise_comparison_rows_are_the_kinds(name, rows):
     out = compare.compare_cruise(ac, book_ac, FlightResult("cruise", "ok", "", h, f), "cruise")
     assert [c.quantity for c in out] == rows
     assert all(c.condition.startswith("cruise, ") for c in out)
+
+
+def test_the_spec_reads_a_section_for_every_kind_and_no_other():
+    """The section rules (spec stage) and the kinds (models stage) are registered by the same names,
+    in the same order, and a kind's section is the class its rules read a spec into."""
+    from uavflight.spec import SECTIONS
+
+    assert list(SECTIONS) == list(pm.KINDS)
+    for name in AIRCRAFT:
+        spec = spec_of(name)
+        assert type(spec.propulsion) is pm.kind_of(spec).section
+
+
+def test_the_kinds_speak_jsbsims_engine_names_as_properties_spells_them():
+    """The kinds come before the JSBSim boundary, so they spell the generic engine names and the
+    recorded-channel record themselves; these must stay what uavflight.properties says."""
+    import dataclasses as dc
+
+    from uavflight import properties
+    from uavflight.propulsion import protocol
+
+    for name in ("THROTTLE_CMD", "MIXTURE_CMD", "MAGNETO_CMD", "SET_RUNNING", "TOTAL_FUEL_LBS"):
+        assert getattr(protocol, name) == getattr(properties, name), name
+    assert [f.name for f in dc.fields(protocol.RecordedChannel)] == [f.name for f in dc.fields(properties.Channel)]
+    for kind in pm.KINDS.values():
+        for c in kind.channels:
+            assert properties.Channel(c.name, c.prop, c.to_si) == properties.Channel(**dc.asdict(c))

@@ -39,8 +39,8 @@ Vec3 = tuple[float, float, float]
 THROTTLE_DEMAND = "systems/throttle/demand-norm"
 AP_THROTTLE = "ap/throttle-cmd-norm"
 
-# ``ignition`` stays importable from here for maneuvers.py and flighttest/plan.py, removed once
-# they use the kind's start, restart and stop (uavflight.propulsion.piston.Piston).
+# ``ignition`` stays importable from here for propulsion_kinds.py (the executor's interim copy of
+# the kinds' hooks), removed with it: the flight uses the kind's start, restart and stop.
 __all__ = ["AP_THROTTLE", "THROTTLE_DEMAND", "PropulsionXml", "g", "ignition", "location", "propeller_header",
            "propeller_xml", "propulsion_element", "propulsion_xml", "throttle_channel"]
 

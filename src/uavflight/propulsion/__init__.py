@@ -9,8 +9,8 @@ start and stop, its energy bookkeeping and its book quantities:
 * :mod:`uavflight.propulsion.propeller`: the blade-element fixed-pitch propeller both drive.
 
 :data:`KINDS` holds them by the spec's ``propulsion.type``; :func:`kind_of` finds a spec's. A new
-kind is a new module with its spec section, its XML writer (:mod:`uavflight.jsbsim_xml`) and
-one line here.
+kind is a new module here, its spec section (:mod:`uavflight.spec`, whose stage comes first: its
+keys and checks), its XML writer (:mod:`uavflight.jsbsim_xml`) and a line in each registry.
 
 The functions below are the propulsion as the rest of uavflight reads it, whatever the kind:
 :func:`build_propulsion` (the models the JSBSim files are written from), :func:`operating_point`
@@ -27,13 +27,11 @@ from typing import TYPE_CHECKING
 from ..errors import SpecError
 from .electric import (
     ELECTRIC,
-    Battery,
     BatteryModel,
     Electric,
     ElectricBook,
     ElectricMotorModel,
     ElectricPropulsion,
-    ElectricSection,
 )
 from .piston import (
     BEST_POWER_FUEL_AIR,
@@ -45,7 +43,6 @@ from .piston import (
     PistonBook,
     PistonEngineModel,
     PistonPropulsion,
-    PistonSection,
     brake_sfc_kg_per_kwh,
     design_piston_engine,
     friction_power_w,
@@ -55,8 +52,6 @@ from .piston import (
 from .propeller import (
     JSBSIM_STEADY_STATE_DT_S,
     OperatingPoint,
-    Propeller,
-    PropellerDrivenSection,
     PropellerModel,
     bem_coefficients,
     design_propeller,
@@ -71,8 +66,8 @@ from .protocol import (
     EndCondition,
     PropulsionKind,
     PropulsionModel,
-    PropulsionSection,
     RangeChart,
+    RecordedChannel,
     Sets,
 )
 
@@ -148,7 +143,6 @@ __all__ = [
     "KINDS",
     "PEAK_PISTON_SPEED_FPS",
     "PISTON",
-    "Battery",
     "BatteryModel",
     "BookPropulsion",
     "BookRangeEndurance",
@@ -157,21 +151,17 @@ __all__ = [
     "ElectricBook",
     "ElectricMotorModel",
     "ElectricPropulsion",
-    "ElectricSection",
     "EndCondition",
     "OperatingPoint",
     "Piston",
     "PistonBook",
     "PistonEngineModel",
     "PistonPropulsion",
-    "PistonSection",
-    "Propeller",
-    "PropellerDrivenSection",
     "PropellerModel",
     "PropulsionKind",
     "PropulsionModel",
-    "PropulsionSection",
     "RangeChart",
+    "RecordedChannel",
     "Sets",
     "bem_coefficients",
     "brake_sfc_kg_per_kwh",

@@ -3,8 +3,9 @@ flight, the book and the report mean by them.
 
 Spec section
     ``propulsion: {type: electric, max_power_w, propeller, motor_efficiency, battery: {energy_wh,
-    usable_fraction, voltage_v}, rated_rpm?, gear_ratio?}`` (:class:`ElectricSection`); no
-    ``mass.fuel_kg``: the battery's mass is in ``mass.empty_kg``.
+    usable_fraction, voltage_v}, rated_rpm?, gear_ratio?}``, no ``mass.fuel_kg`` (the battery's
+    mass is in ``mass.empty_kg``), read by :mod:`uavflight.spec.electric` (the spec stage comes
+    first) into :class:`~uavflight.spec.electric.ElectricSection`; what the numbers mean is here.
 Motor
     JSBSim's FGElectric delivers throttle x rated power to the shaft at any rpm and consumes
     nothing: it has no current, voltage or efficiency (``FGElectric::Calculate``, JSBSim's
@@ -33,28 +34,17 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from .. import book
-from ..fields import Checker
-from ..properties import THROTTLE_CMD
+from ..spec.electric import ElectricSection
 from ..units import HOUR, WATT_HOUR
-from .propeller import (
-    PROPELLER_DRIVEN_OPTIONAL,
-    PROPELLER_DRIVEN_REQUIRED,
-    PropellerDrivenSection,
-    PropellerModel,
-    check_propeller_driven,
-    design_propeller,
-    propeller_driven_rows,
-    with_steady_state_inertia,
-)
-from .protocol import BookRangeEndurance, CruiseRow, EndCondition, RangeChart, Sets
+from .propeller import PropellerModel, design_propeller, propeller_driven_rows, with_steady_state_inertia
+from .protocol import THROTTLE_CMD, BookRangeEndurance, CruiseRow, EndCondition, RangeChart, RecordedChannel, Sets
 
 if TYPE_CHECKING:
-    from ..fdm import Channel
     from ..predict import BookAircraft, BookPrediction
     from ..results import FlightResult, TimeHistory
     from ..spec import AircraftSpec
@@ -83,49 +73,6 @@ SPINUP_S = 2.0
 # --- tolerances of the cruise comparison, each with its physical reason ----------------------
 TOL_ELECTRIC_ENDURANCE = 0.01  # weight constant: only the averaging of eta and P_R remains
 TOL_BATTERY_ENERGY = 0.005  # the system's integral of drawn power against the history's
-
-
-# =============================================================================================
-# Spec section
-# =============================================================================================
-
-
-@dataclass(frozen=True)
-class Battery:
-    """The spec's ``propulsion.battery``."""
-
-    energy_wh: float  # nominal stored energy [Wh]
-    usable_fraction: float  # fraction of energy_wh that may be drawn [-]
-    voltage_v: float  # nominal pack voltage [V]
-
-    @property
-    def usable_energy_j(self) -> float:
-        """Energy that may be drawn [J]."""
-        return self.energy_wh * self.usable_fraction * 3600.0
-
-
-@dataclass(frozen=True, kw_only=True)
-class ElectricSection(PropellerDrivenSection):
-    """The spec's ``propulsion:`` section of an electric aircraft."""
-
-    motor_efficiency: float  # battery-to-shaft (motor and controller) efficiency [-]
-    battery: Battery
-    type: ClassVar[str] = "electric"
-    #: Kept for validate.py until it asks the kind; removed then.
-    is_electric: ClassVar[bool] = True
-
-
-def _check_battery(c: Checker, raw: Any, path: str) -> Battery | None:
-    m = c.mapping(raw, path)
-    if m is None:
-        return None
-    c.keys(m, path, {"energy_wh", "usable_fraction", "voltage_v"}, set())
-    e = c.number(m, path, "energy_wh", lambda x: x > 0, "> 0")
-    f = c.number(m, path, "usable_fraction", lambda x: 0 < x <= 1, "in (0, 1]")
-    v = c.number(m, path, "voltage_v", lambda x: x > 0, "> 0")
-    if None in (e, f, v):
-        return None
-    return Battery(energy_wh=e, usable_fraction=f, voltage_v=v)
 
 
 # =============================================================================================
@@ -238,9 +185,7 @@ class Electric:
     """The electric kind (see the module's docstring); :data:`ELECTRIC` is the one instance."""
 
     kind = "electric"
-    required_keys = (*PROPELLER_DRIVEN_REQUIRED, "motor_efficiency", "battery")
-    optional_keys = PROPELLER_DRIVEN_OPTIONAL
-    fuel_refused = "an electric aircraft carries a battery (its mass belongs in mass.empty_kg)"
+    section = ElectricSection
     xml_writer = "uavflight.jsbsim_xml.electric"
     spinup_s = SPINUP_S
     counter_prop = ENERGY_USED_J
@@ -249,17 +194,7 @@ class Electric:
     stored_energy_word = "battery energy"
     energy_out_message = "the usable battery energy ran out"
     starts_running = False  # FGElectric has no start: its power turns the propeller from rest
-
-    # ------------------------------------------------------------------ spec
-
-    def check_section(self, c: Checker, m: Mapping[str, Any], path: str) -> ElectricSection | None:
-        """The ``propulsion:`` section's values (its keys already checked), every problem in ``c``."""
-        common = check_propeller_driven(c, m, path)
-        motor = c.number(m, path, "motor_efficiency", lambda x: 0.3 <= x <= 1.0, "between 0.3 and 1")
-        battery = _check_battery(c, m["battery"], f"{path}.battery") if "battery" in m else None
-        if motor is None or battery is None or common is None:
-            return None
-        return ElectricSection(**common.common_fields(), motor_efficiency=motor, battery=battery)
+    fuel_flow_property = None  # it burns nothing
 
     # ------------------------------------------------------------------ models
 
@@ -269,16 +204,14 @@ class Electric:
     # ------------------------------------------------------------------ flying
 
     @property
-    def channels(self) -> tuple[Channel, ...]:
+    def channels(self) -> tuple[RecordedChannel, ...]:
         """The battery's counter, state of charge, power, current and voltage."""
-        from ..fdm import Channel  # fdm loads jsbsim: only a flight asks for channels
-
         return (
-            Channel("battery_energy_used_j", ENERGY_USED_J),
-            Channel("battery_state_of_charge", STATE_OF_CHARGE),
-            Channel("battery_power_w", POWER_DRAWN_W),
-            Channel("battery_current_a", CURRENT_A),
-            Channel("battery_voltage_v", VOLTAGE_V),
+            RecordedChannel("battery_energy_used_j", ENERGY_USED_J),
+            RecordedChannel("battery_state_of_charge", STATE_OF_CHARGE),
+            RecordedChannel("battery_power_w", POWER_DRAWN_W),
+            RecordedChannel("battery_current_a", CURRENT_A),
+            RecordedChannel("battery_voltage_v", VOLTAGE_V),
         )
 
     def start(self, throttle: float) -> Sets:

@@ -3,7 +3,8 @@ and the report mean by them.
 
 Spec section
     ``propulsion: {type: piston, max_power_w, propeller, sfc_kg_per_kwh, rated_rpm?, gear_ratio?}``
-    (:class:`PistonSection`) with ``mass.fuel_kg``, the usable fuel.
+    with ``mass.fuel_kg``, the usable fuel, read by :mod:`uavflight.spec.piston` (the spec stage
+    comes first) into :class:`~uavflight.spec.piston.PistonSection`; what the numbers mean is here.
 Engine
     The parameters of JSBSim's FGPiston model (displacement, friction mean effective pressure,
     manifold pressures, indicated SFC) are derived so that the full-throttle sea-level brake
@@ -45,8 +46,7 @@ from numpy.typing import ArrayLike
 from .. import book
 from ..atmosphere import isa
 from ..errors import GenerationError
-from ..fields import Checker
-from ..properties import MAGNETO_CMD, MIXTURE_CMD, SET_RUNNING, THROTTLE_CMD, TOTAL_FUEL_LBS
+from ..spec.piston import PistonSection
 from ..units import (
     FOOT,
     G0,
@@ -58,20 +58,22 @@ from ..units import (
     POUND_PER_HORSEPOWER_HOUR,
     sfc_per_m_from_kg_per_kwh,
 )
-from .propeller import (
-    PROPELLER_DRIVEN_OPTIONAL,
-    PROPELLER_DRIVEN_REQUIRED,
-    PropellerDrivenSection,
-    PropellerModel,
-    check_propeller_driven,
-    design_propeller,
-    propeller_driven_rows,
-    with_steady_state_inertia,
+from .propeller import PropellerModel, design_propeller, propeller_driven_rows, with_steady_state_inertia
+from .protocol import (
+    MAGNETO_CMD,
+    MIXTURE_CMD,
+    SET_RUNNING,
+    THROTTLE_CMD,
+    TOTAL_FUEL_LBS,
+    BookRangeEndurance,
+    CruiseRow,
+    EndCondition,
+    RangeChart,
+    RecordedChannel,
+    Sets,
 )
-from .protocol import BookRangeEndurance, CruiseRow, EndCondition, RangeChart, Sets
 
 if TYPE_CHECKING:
-    from ..fdm import Channel
     from ..predict import BookAircraft, BookPrediction
     from ..results import FlightResult, TimeHistory
     from ..spec import AircraftSpec
@@ -281,21 +283,6 @@ def design_piston_engine(spec: AircraftSpec, propeller: PropellerModel) -> Pisto
 
 
 # =============================================================================================
-# Spec section
-# =============================================================================================
-
-
-@dataclass(frozen=True, kw_only=True)
-class PistonSection(PropellerDrivenSection):
-    """The spec's ``propulsion:`` section of a piston aircraft."""
-
-    sfc_kg_per_kwh: float  # brake specific fuel consumption, the book's c (eq. 4.7) [kg/kWh]
-    type: ClassVar[str] = "piston"
-    #: Kept for validate.py until it asks the kind; removed then.
-    is_electric: ClassVar[bool] = False
-
-
-# =============================================================================================
 # Models
 # =============================================================================================
 
@@ -408,9 +395,7 @@ class Piston:
     """The piston kind (see the module's docstring); :data:`PISTON` is the one instance."""
 
     kind = "piston"
-    required_keys = (*PROPELLER_DRIVEN_REQUIRED, "sfc_kg_per_kwh")
-    optional_keys = PROPELLER_DRIVEN_OPTIONAL
-    fuel_refused = None  # it carries fuel: mass.fuel_kg is required
+    section = PistonSection
     xml_writer = "uavflight.jsbsim_xml.piston"
     spinup_s = 0.0  # JSBSim's instant start runs the engine at once
     counter_prop = None  # the fuel is JSBSim's tank: a trim neither burns nor resets it
@@ -419,17 +404,7 @@ class Piston:
     stored_energy_word = "fuel"
     energy_out_message = "the fuel ran out"
     starts_running = True
-
-    # ------------------------------------------------------------------ spec
-
-    def check_section(self, c: Checker, m: Mapping[str, Any], path: str) -> PistonSection | None:
-        """The ``propulsion:`` section's values (its keys already checked), every problem in ``c``."""
-        common = check_propeller_driven(c, m, path)
-        sfc = c.number(m, path, "sfc_kg_per_kwh", lambda x: 0.15 <= x <= 1.5,
-                       "between 0.15 and 1.5 kg/kWh (piston engines burn 0.22-0.45)")
-        if sfc is None or common is None:
-            return None
-        return PistonSection(**common.common_fields(), sfc_kg_per_kwh=sfc)
+    fuel_flow_property = FUEL_FLOW_KGPS
 
     # ------------------------------------------------------------------ models
 
@@ -439,11 +414,9 @@ class Piston:
     # ------------------------------------------------------------------ flying
 
     @property
-    def channels(self) -> tuple[Channel, ...]:
+    def channels(self) -> tuple[RecordedChannel, ...]:
         """Recorded beside the standard channels (which hold the fuel left, ``fuel_kg``)."""
-        from ..fdm import Channel  # fdm loads jsbsim: only a flight asks for channels
-
-        return (Channel("fuel_flow_kgps", FUEL_FLOW_KGPS),)
+        return (RecordedChannel("fuel_flow_kgps", FUEL_FLOW_KGPS),)
 
     def start(self, throttle: float) -> Sets:
         """After ``run_ic`` (engine settings made before it are lost: ``docs/jsbsim-behaviour.md``,

@@ -6,9 +6,8 @@ Pure Python/numpy: :mod:`uavflight.jsbsim_xml.propulsion` writes the propeller f
 Spec section
     Every propeller-driven kind's ``propulsion:`` section holds ``max_power_w`` (shaft power at
     sea level), ``propeller`` (diameter, the book's eta at the design point, optionally the
-    design speed) and optionally ``rated_rpm`` and ``gear_ratio``;
-    :func:`check_propeller_driven` reads them and the kind adds its own keys
-    (:class:`PropellerDrivenSection` is the base of the kinds' sections).
+    design speed) and optionally ``rated_rpm`` and ``gear_ratio``
+    (:mod:`uavflight.spec.propeller`); the design below reads them.
 Blade-element design
     A blade-element/momentum (BEM) model of a fixed-pitch propeller of constant geometric pitch,
     solved at each advance ratio J with Prandtl's tip loss in the single-equation form of Ning
@@ -38,9 +37,9 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -48,10 +47,10 @@ from scipy.optimize import brentq, least_squares
 
 from ..atmosphere import isa
 from ..errors import GenerationError
-from ..fields import Checker
 
 if TYPE_CHECKING:
     from ..spec import AircraftSpec
+    from ..spec.propeller import PropellerDrivenSection
 
 RHO_SEA_LEVEL = 1.225  # ISA sea-level density used for the design point [kg/m^3]
 SPEED_OF_SOUND_SEA_LEVEL = 340.294  # ISA sea-level speed of sound [m/s]
@@ -85,67 +84,10 @@ JSBSIM_STEADY_STATE_DT_S = 0.5  # [s]
 STEADY_STATE_LAMBDA_DT = 1.5  # target lambda*dt: converges by a factor 0.5 a step (diverges at 2) [-]
 STEADY_STATE_SPEED_FRACTION = 0.5  # lowest airspeed checked, x the design speed (trim is in flight) [-]
 
-#: Keys every propeller-driven kind's ``propulsion:`` section has, besides ``type`` and its own.
-PROPELLER_DRIVEN_REQUIRED = ("max_power_w", "propeller")
-PROPELLER_DRIVEN_OPTIONAL = ("rated_rpm", "gear_ratio")
-
 
 # =============================================================================================
-# Spec section
+# Report
 # =============================================================================================
-
-
-@dataclass(frozen=True)
-class Propeller:
-    """The spec's ``propulsion.propeller``."""
-
-    diameter_m: float  # [m]
-    efficiency: float  # design (cruise) efficiency, the book's eta [-]
-    design_speed_mps: float | None = None  # true airspeed where eta applies; None: V at (L/D)max
-
-
-@dataclass(frozen=True, kw_only=True)
-class PropellerDrivenSection:
-    """What every propeller-driven kind's ``propulsion:`` section holds; a kind's section adds its
-    own keys (:class:`uavflight.propulsion.piston.PistonSection`, ...)."""
-
-    max_power_w: float  # shaft power at sea level [W]
-    propeller: Propeller
-    rated_rpm: float | None = None  # engine/motor speed at max power; None: from tip speed
-    gear_ratio: float = 1.0  # engine rpm / propeller rpm [-]
-
-    def common_fields(self) -> dict[str, Any]:
-        """This section's propeller-driven fields by name (shallow), to build a kind's section from."""
-        return {f.name: getattr(self, f.name) for f in dataclasses.fields(PropellerDrivenSection)}
-
-
-def _check_propeller(c: Checker, raw: Any, path: str) -> Propeller | None:
-    m = c.mapping(raw, path)
-    if m is None:
-        return None
-    c.keys(m, path, {"diameter_m", "efficiency"}, {"design_speed_mps"})
-    d = c.number(m, path, "diameter_m", lambda x: 0.05 <= x <= 6, "between 0.05 and 6 m")
-    eta = c.number(m, path, "efficiency", lambda x: 0.3 <= x <= 0.92,
-                   "between 0.3 and 0.92 (fixed-pitch propellers peak near 0.85)")
-    v = c.number(m, path, "design_speed_mps", lambda x: 3 <= x <= 150, "between 3 and 150 m/s",
-                 required=False)
-    if None in (d, eta) or ("design_speed_mps" in m and v is None):
-        return None
-    return Propeller(diameter_m=d, efficiency=eta, design_speed_mps=v)
-
-
-def check_propeller_driven(c: Checker, m: Mapping[str, Any], path: str) -> PropellerDrivenSection | None:
-    """Read the propeller-driven keys of a ``propulsion:`` mapping (its keys already checked),
-    recording every problem in ``c``; None when one of them is bad."""
-    power = c.number(m, path, "max_power_w", lambda x: 10 <= x <= 2e6, "between 10 W and 2 MW")
-    rpm = c.number(m, path, "rated_rpm", lambda x: 500 <= x <= 30000, "between 500 and 30000 rpm",
-                   required=False)
-    gear = c.number(m, path, "gear_ratio", lambda x: 0.2 <= x <= 10, "between 0.2 and 10",
-                    default=1.0, required=False)
-    prop = _check_propeller(c, m["propeller"], f"{path}.propeller") if "propeller" in m else None
-    if None in (power, gear, prop) or ("rated_rpm" in m and rpm is None):
-        return None
-    return PropellerDrivenSection(max_power_w=power, propeller=prop, rated_rpm=rpm, gear_ratio=gear)
 
 
 def propeller_driven_rows(section: PropellerDrivenSection, kind: str, num: Callable[[float], str]

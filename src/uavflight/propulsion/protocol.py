@@ -12,29 +12,51 @@ kind modules can import them without importing the package that imports them.
 
 Every flying hook speaks JSBSim's units, as JSBSim's properties do: a setting is a pair
 ``(property, value)``, applied in order; an end condition is ``(property, op, value)`` with
-``op`` one of ``ge``, ``le``, ``gt``, ``lt``.
+``op`` one of ``ge``, ``le``, ``gt``, ``lt``. The kinds are models (they come before the JSBSim
+boundary, :mod:`uavflight.properties`, in the package's stages), so the hooks hand the flight
+plain data: the generic engine properties below, spelled as :mod:`uavflight.properties` spells
+them (a unit test holds them equal), the kind's own ``systems/*`` properties, and
+:class:`RecordedChannel`, which has the fields of :class:`uavflight.properties.Channel`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:
     import numpy as np
 
-    from ..fdm import Channel
-    from ..fields import Checker
     from ..predict import BookAircraft, BookPrediction
     from ..results import FlightResult, TimeHistory
     from ..spec import AircraftSpec
+
+# --- JSBSim's generic engine properties the kinds set and test (as uavflight.properties names them)
+THROTTLE_CMD = "fcs/throttle-cmd-norm"
+MIXTURE_CMD = "fcs/mixture-cmd-norm"
+#: FGPropulsion's magnetos for every engine (0 off, 3 both); write-only in JSBSim 1.3
+MAGNETO_CMD = "propulsion/magneto_cmd"
+#: FGPropulsion::InitRunning: -1 starts every engine at once
+SET_RUNNING = "propulsion/set-running"
+TOTAL_FUEL_LBS = "propulsion/total-fuel-lbs"
 
 #: Properties to set, in order, with their values in JSBSim's units.
 Sets = tuple[tuple[str, float], ...]
 #: An end condition: (property, op, value), op one of "ge", "le", "gt", "lt"; value in the
 #: property's unit.
 EndCondition = tuple[str, str, float]
+
+
+@dataclass(frozen=True)
+class RecordedChannel:
+    """A quantity a kind records beside the standard channels: its SI name (unit in the name), the
+    JSBSim property and the factor to SI (the fields of :class:`uavflight.properties.Channel`,
+    which the flight's recorder reads)."""
+
+    name: str
+    prop: str
+    to_si: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -72,12 +94,6 @@ class RangeChart:
     reason: str = ""
 
 
-class PropulsionSection(Protocol):
-    """A kind's validated ``propulsion:`` section of the spec (a frozen dataclass)."""
-
-    type: str  # the kind's name, the spec's ``propulsion.type``
-
-
 class PropulsionModel(Protocol):
     """Everything a kind's JSBSim propulsion files are written from (a frozen dataclass)."""
 
@@ -105,9 +121,8 @@ class PropulsionKind(Protocol):
     """A propulsion kind: one small class per kind module, registered by its ``kind`` name.
 
     Spec
-        ``required_keys`` and ``optional_keys`` are its ``propulsion:`` keys besides ``type``;
-        :meth:`check_section` reads their values. ``fuel_refused`` is None when the kind carries
-        fuel (``mass.fuel_kg`` then required), else why ``mass.fuel_kg`` does not apply.
+        Its section's rules are at the spec stage (:data:`uavflight.spec.SECTIONS`, one module per
+        kind under :mod:`uavflight.spec`); ``section`` is the frozen class they read it into.
     Models and files
         :meth:`build` designs its models; ``xml_writer`` names the module under
         :mod:`uavflight.jsbsim_xml` that writes its files (``write(spec, model, thrust_location_m,
@@ -120,9 +135,7 @@ class PropulsionKind(Protocol):
     """
 
     kind: str
-    required_keys: tuple[str, ...]
-    optional_keys: tuple[str, ...]
-    fuel_refused: str | None
+    section: type  # its spec section's class (uavflight.spec.<kind>)
     xml_writer: str
     spinup_s: float  # run at the initial condition before the first trim [s]
     counter_prop: str | None  # the energy counter a mid-flight trim resets and the flight restores
@@ -131,13 +144,12 @@ class PropulsionKind(Protocol):
     stored_energy_word: str  # "the {stored_energy_word} was already down to ..."
     energy_out_message: str  # the message of :meth:`energy_out`
     starts_running: bool  # an initialisation file declares the engine running (<running>)
-
-    def check_section(self, c: Checker, m: Mapping[str, Any], path: str) -> PropulsionSection | None: ...
+    fuel_flow_property: str | None  # the fuel flow a trim reports [kg/s], None where nothing burns
 
     def build(self, spec: AircraftSpec) -> PropulsionModel: ...
 
     @property
-    def channels(self) -> tuple[Channel, ...]: ...
+    def channels(self) -> tuple[RecordedChannel, ...]: ...
 
     def start(self, throttle: float) -> Sets: ...
 

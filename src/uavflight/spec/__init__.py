@@ -5,9 +5,12 @@ are bare numbers in that unit. :func:`load_spec` reads a file with ``yaml.safe_l
 every problem at once in one :class:`~uavflight.errors.SpecError`, each with its path in the file,
 the bad value and what would be valid.
 
-The ``propulsion:`` section belongs to its kind (:data:`uavflight.propulsion.KINDS`, by
-``propulsion.type``): the kind names its keys, reads their values into its own frozen section
-(``spec.propulsion``) and says whether ``mass.fuel_kg`` applies.
+The ``propulsion:`` section belongs to its kind: :data:`SECTIONS` holds each kind's section
+rules by ``propulsion.type`` (:mod:`uavflight.spec.piston`, :mod:`uavflight.spec.electric`, their
+shared propeller keys in :mod:`uavflight.spec.propeller`). A kind names its keys, reads their
+values into its own frozen section (``spec.propulsion``) and says whether ``mass.fuel_kg``
+applies; what the section means to the models, the flight and the book is the kind's module's in
+:mod:`uavflight.propulsion`.
 """
 
 from __future__ import annotations
@@ -17,15 +20,39 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from types import MappingProxyType
+from typing import Any, Protocol
 
 import yaml
 
-from .errors import SpecError
-from .fields import Checker, fmt
-from .propulsion import KINDS, PropulsionKind, PropulsionSection
+from ..errors import SpecError
+from ..fields import Checker, fmt
+from . import electric, piston
 
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
+
+
+class PropulsionSection(Protocol):
+    """A kind's validated ``propulsion:`` section (a frozen dataclass of its own)."""
+
+    type: str  # the kind's name, the spec's ``propulsion.type``
+
+
+class SectionRules(Protocol):
+    """How the spec reads one kind's ``propulsion:`` section."""
+
+    kind: str  # the ``propulsion.type`` it reads
+    required_keys: tuple[str, ...]  # besides ``type``
+    optional_keys: tuple[str, ...]
+    fuel_refused: str | None  # None: it burns fuel, ``mass.fuel_kg`` required; else why that does not apply
+
+    def check(self, c: Checker, m: Mapping[str, Any], path: str) -> PropulsionSection | None:
+        """The section's values (its keys already checked), every problem recorded in ``c``."""
+        ...
+
+
+#: Every kind's section rules by its ``propulsion.type``, in the order the messages list them.
+SECTIONS: Mapping[str, SectionRules] = MappingProxyType({r.kind: r for r in (piston.RULES, electric.RULES)})
 
 
 @dataclass(frozen=True)
@@ -114,7 +141,7 @@ class AircraftSpec:
     fuselage: Fuselage
     drag: Drag
     mass: Mass
-    propulsion: PropulsionSection  # the kind's section (uavflight.propulsion.KINDS)
+    propulsion: PropulsionSection  # the kind's own section (SECTIONS)
     source_path: str | None = field(default=None, compare=False)
 
     @property
@@ -218,7 +245,7 @@ def _check_drag(c: Checker, raw: Any, path: str) -> Drag | None:
     return None if cd0 is None else Drag(cd0=cd0)
 
 
-def _check_mass(c: Checker, raw: Any, path: str, kind: PropulsionKind | None) -> Mass | None:
+def _check_mass(c: Checker, raw: Any, path: str, kind: SectionRules | None) -> Mass | None:
     """The mass section; ``fuel_kg`` is required where the propulsion kind carries fuel, refused
     where it does not (the kind says why), and optional while the kind is unknown."""
     m = c.mapping(raw, path)
@@ -234,7 +261,7 @@ def _check_mass(c: Checker, raw: Any, path: str, kind: PropulsionKind | None) ->
     else:
         optional.add("fuel_kg")  # reported below, with the reason
         if "fuel_kg" in m:
-            burners = [k.kind for k in KINDS.values() if k.fuel_refused is None]
+            burners = [k.kind for k in SECTIONS.values() if k.fuel_refused is None]
             c.add(f"{path}.fuel_kg", f"is for {' or '.join(burners)} aircraft only; {kind.fuel_refused}")
     c.keys(m, path, required, optional)
     empty = c.number(m, path, "empty_kg", _positive, "> 0")
@@ -257,33 +284,33 @@ def _one_of(names: list[str]) -> str:
     return quoted[0] if len(quoted) == 1 else f"{', '.join(quoted[:-1])} or {quoted[-1]}"
 
 
-def _kind_named(ptype: Any) -> PropulsionKind | None:
-    return KINDS.get(ptype) if isinstance(ptype, str) else None
+def _kind_named(ptype: Any) -> SectionRules | None:
+    return SECTIONS.get(ptype) if isinstance(ptype, str) else None
 
 
 def _check_propulsion(c: Checker, raw: Any, path: str) -> PropulsionSection | None:
-    """The ``propulsion:`` section: ``type`` names the kind (:data:`uavflight.propulsion.KINDS`),
-    which gives its keys and reads their values; a key of another kind only is named as such."""
+    """The ``propulsion:`` section: ``type`` names the kind (:data:`SECTIONS`), whose rules give
+    its keys and read their values; a key of another kind only is named as such."""
     m = c.mapping(raw, path)
     if m is None:
         return None
     ptype = m.get("type")
     kind = _kind_named(ptype)
-    every_key = {k for other in KINDS.values() for k in (*other.required_keys, *other.optional_keys)}
+    every_key = {k for other in SECTIONS.values() for k in (*other.required_keys, *other.optional_keys)}
     if kind is None:
-        c.add(f"{path}.type", f"must be {_one_of(list(KINDS))}, got {fmt(ptype)}")
+        c.add(f"{path}.type", f"must be {_one_of(list(SECTIONS))}, got {fmt(ptype)}")
         c.keys(m, path, {"type"}, every_key)
         # whichever kind was meant, what every kind finds wrong with the values is wrong
         found = []
-        for other in KINDS.values():
+        for other in SECTIONS.values():
             trial = Checker(c.shown)
-            other.check_section(trial, m, path)
+            other.check(trial, m, path)
             found.append(trial.problems)
         c.problems += [p for p in found[0] if all(p in f for f in found[1:])]
         return None
     own = {*kind.required_keys, *kind.optional_keys}
     foreign: dict[str, list[str]] = {}  # a key of other kinds only -> those kinds, in registry order
-    for other in KINDS.values():
+    for other in SECTIONS.values():
         for k in (*other.required_keys, *other.optional_keys):
             if k not in own:
                 foreign.setdefault(k, []).append(other.kind)
@@ -291,7 +318,7 @@ def _check_propulsion(c: Checker, raw: Any, path: str) -> PropulsionSection | No
         if k in m:
             c.add(f"{path}.{k}", f"is for {' or '.join(owners)} propulsion only (this aircraft is {ptype})")
     c.keys(m, path, {"type", *kind.required_keys}, set(kind.optional_keys) | set(foreign))
-    return kind.check_section(c, m, path)
+    return kind.check(c, m, path)
 
 
 _TOP_REQUIRED = {"name", "wing", "horizontal_tail", "vertical_tail", "fuselage", "drag", "mass",

@@ -1,0 +1,69 @@
+"""The spec's part every propeller-driven propulsion kind shares: ``max_power_w``, ``propeller``
+(diameter, the book's eta at the design point, optionally the design speed) and optionally
+``rated_rpm`` and ``gear_ratio``. A kind's own section (:mod:`uavflight.spec.piston`,
+:mod:`uavflight.spec.electric`) adds its keys to :class:`PropellerDrivenSection`."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from ..fields import Checker
+
+#: Keys every propeller-driven kind's ``propulsion:`` section has, besides ``type`` and its own.
+PROPELLER_DRIVEN_REQUIRED = ("max_power_w", "propeller")
+PROPELLER_DRIVEN_OPTIONAL = ("rated_rpm", "gear_ratio")
+
+
+@dataclass(frozen=True)
+class Propeller:
+    """The spec's ``propulsion.propeller``."""
+
+    diameter_m: float  # [m]
+    efficiency: float  # design (cruise) efficiency, the book's eta [-]
+    design_speed_mps: float | None = None  # true airspeed where eta applies; None: V at (L/D)max
+
+
+@dataclass(frozen=True, kw_only=True)
+class PropellerDrivenSection:
+    """What every propeller-driven kind's ``propulsion:`` section holds."""
+
+    max_power_w: float  # shaft power at sea level [W]
+    propeller: Propeller
+    rated_rpm: float | None = None  # engine/motor speed at max power; None: from tip speed
+    gear_ratio: float = 1.0  # engine rpm / propeller rpm [-]
+
+    def common_fields(self) -> dict[str, Any]:
+        """This section's propeller-driven fields by name (shallow), to build a kind's section from."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(PropellerDrivenSection)}
+
+
+def _check_propeller(c: Checker, raw: Any, path: str) -> Propeller | None:
+    m = c.mapping(raw, path)
+    if m is None:
+        return None
+    c.keys(m, path, {"diameter_m", "efficiency"}, {"design_speed_mps"})
+    d = c.number(m, path, "diameter_m", lambda x: 0.05 <= x <= 6, "between 0.05 and 6 m")
+    eta = c.number(m, path, "efficiency", lambda x: 0.3 <= x <= 0.92,
+                   "between 0.3 and 0.92 (fixed-pitch propellers peak near 0.85)")
+    v = c.number(m, path, "design_speed_mps", lambda x: 3 <= x <= 150, "between 3 and 150 m/s",
+                 required=False)
+    if None in (d, eta) or ("design_speed_mps" in m and v is None):
+        return None
+    return Propeller(diameter_m=d, efficiency=eta, design_speed_mps=v)
+
+
+def check_propeller_driven(c: Checker, m: Mapping[str, Any], path: str) -> PropellerDrivenSection | None:
+    """Read the propeller-driven keys of a ``propulsion:`` mapping (its keys already checked),
+    recording every problem in ``c``; None when one of them is bad."""
+    power = c.number(m, path, "max_power_w", lambda x: 10 <= x <= 2e6, "between 10 W and 2 MW")
+    rpm = c.number(m, path, "rated_rpm", lambda x: 500 <= x <= 30000, "between 500 and 30000 rpm",
+                   required=False)
+    gear = c.number(m, path, "gear_ratio", lambda x: 0.2 <= x <= 10, "between 0.2 and 10",
+                    default=1.0, required=False)
+    prop = _check_propeller(c, m["propeller"], f"{path}.propeller") if "propeller" in m else None
+    if None in (power, gear, prop) or ("rated_rpm" in m and rpm is None):
+        return None
+    return PropellerDrivenSection(max_power_w=power, propeller=prop, rated_rpm=rpm, gear_ratio=gear)
