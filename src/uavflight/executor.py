@@ -26,7 +26,8 @@ from .fdm import DEFAULT_DT_S, Recorder, Session
 from .jsbsim_xml.script import AllOf, Const, Prop, Test, apply_sets, evaluate
 from .model import Aircraft
 from .plan import AUTOPILOT_OFF, Plan, Program
-from .propulsion_kinds import PropulsionKind, kind_of
+from .propulsion import kind_of
+from .propulsion.protocol import PropulsionKind
 from .results import Progress, TimeHistory, TrimResult
 
 EARTH_ROTATION_RADPS = 7.292115e-5  # WGS84 [rad/s]

@@ -35,7 +35,8 @@ from .jsbsim_xml.script import (
     runscript_xml,
 )
 from .plan import AUTOPILOT_OFF, ENERGY_SAVED, LOCAL_PROPERTIES, PHASE_PROP, STAGE_END_S, Plan, as_sets, k, timer
-from .propulsion_kinds import PropulsionKind, kind_of
+from .propulsion import kind_of
+from .propulsion.protocol import PropulsionKind
 from .results import FlightResult
 from .spec import AircraftSpec
 
@@ -170,7 +171,7 @@ def export_plan(plan: Plan, spec: AircraftSpec, aircraft_root: str | Path, out_d
     init_path = write_text(out / "aircraft" / model / f"{init_name}.xml", initialization_xml(
         init_name, init.altitude_m / u.FOOT, init.tas_mps / u.FOOT, init.gamma_rad, TEST_LATITUDE_RAD, 0.0,
         HEADING_RAD, p.terrain_below_m(init.altitude_m, TERRAIN_MARGIN_M) / u.FOOT,
-        engines_running=kind.spinup_s == 0))
+        engines_running=kind.starts_running))
     sess = Session(out / "aircraft", model, plan.dt_s)  # which recorded properties this model has
     # JSBSim binds <output> properties before it declares the script's own, so those cannot be logged
     props = tuple(c.prop for c in (*p.STANDARD_CHANNELS, *kind.channels) if sess.has(c.prop))

@@ -15,6 +15,7 @@ from . import book
 from . import units as u
 from .atmosphere import equivalent_airspeed
 from .model import Aircraft
+from .propulsion.protocol import PropulsionKind
 from .results import Ceilings, TimeHistory
 
 CEILING_LIMIT_M = 20000.0  # the ISA on both sides is modelled to 20 km [m]
@@ -181,7 +182,8 @@ def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
     }
 
 
-def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, tas_mps: float) -> dict[str, float]:
+def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, tas_mps: float,
+                  kind: PropulsionKind) -> dict[str, float]:
     """A climb to altitude's figures: the time to climb, interpolated to the target between the
     samples either side of it (or to the end of the run, short of it), and the energy used up to
     there [SI]; empty for fewer than two samples."""
@@ -194,10 +196,8 @@ def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, 
         else float(time[j] - time[0])
     figures = {"time_to_climb_s": t_climb, "from_altitude_m": from_altitude_m,
                "to_altitude_m": float(min(to_altitude_m, alt[j])), "tas_mps": tas_mps}
-    if "fuel_kg" in h:
-        figures["fuel_used_kg"] = float(h["fuel_kg"][0] - h["fuel_kg"][j])
-    if "battery_energy_used_j" in h:
-        figures["energy_used_j"] = float(h["battery_energy_used_j"][j] - h["battery_energy_used_j"][0])
+    to_target = TimeHistory({name: values[: j + 1] for name, values in h.channels.items()})
+    figures.update(kind.energy_figures(to_target))  # fuel or battery energy, up to the target
     return figures
 
 

@@ -49,8 +49,7 @@ from .plan import (
     time_is_up,
     timer,
 )
-from .propulsion import build_propulsion
-from .propulsion_kinds import kind_of
+from .propulsion import build_propulsion, kind_of
 from .results import (
     Ceilings,
     ClimbCurve,
@@ -365,7 +364,7 @@ def climb(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_mps: f
     status, message, h, t, _ = _flown(ac, plan, progress)
     if status == "trim_failed":
         return _failed_trim("climb", t)
-    figures = climb_figures(h, from_altitude_m, to_altitude_m, tas_mps)
+    figures = climb_figures(h, from_altitude_m, to_altitude_m, tas_mps, kind_of(ac.spec))
     if status == "ceiling":
         message = (f"climb: the climb rate fell below 25 ft/min at {h['altitude_m'][-1]:.0f} m, "
                    f"short of {to_altitude_m:.0f} m")

@@ -18,6 +18,13 @@ from typing import Protocol
 from . import units as u
 from .jsbsim_xml.script import Const, Difference, Expr, Min, Prop, Set, Sum, Test
 
+# the generic engine properties, spelled once where the propulsion kinds (an earlier stage) set them
+from .propulsion.protocol import MAGNETO_CMD as MAGNETO_CMD
+from .propulsion.protocol import MIXTURE_CMD as MIXTURE_CMD
+from .propulsion.protocol import SET_RUNNING as SET_RUNNING
+from .propulsion.protocol import THROTTLE_CMD as THROTTLE_CMD
+from .propulsion.protocol import TOTAL_FUEL_LBS as TOTAL_FUEL_LBS
+
 # ------------------------------------------------------------------ state
 SIM_TIME_S = "simulation/sim-time-sec"
 ALTITUDE_FT = "position/h-sl-ft"
@@ -38,7 +45,6 @@ THRUST_LBS = "propulsion/engine/thrust-lbs"
 SHAFT_POWER_HP = "propulsion/engine/power-hp"
 ADVANCE_RATIO = "propulsion/engine/advance-ratio"
 PROPELLER_RPM = "propulsion/engine/propeller-rpm"
-TOTAL_FUEL_LBS = "propulsion/total-fuel-lbs"
 TANK_CONTENTS_LBS = "propulsion/tank[{}]/contents-lbs"  # .format(tank index)
 
 # ------------------------------------------------------------------ atmosphere
@@ -49,15 +55,9 @@ TEMPERATURE_BIAS_R = "atmosphere/delta-T"
 GRADED_TEMPERATURE_BIAS_R = "atmosphere/SL-graded-delta-T"
 
 # ------------------------------------------------------------------ controls and engines
-THROTTLE_CMD = "fcs/throttle-cmd-norm"
 THROTTLE_POS = "fcs/throttle-pos-norm"
-MIXTURE_CMD = "fcs/mixture-cmd-norm"
 ELEVATOR_CMD = "fcs/elevator-cmd-norm"
 ELEVATOR_POS_RAD = "fcs/elevator-pos-rad"
-#: FGPropulsion's magnetos for every engine (0 off, 3 both); write-only in JSBSim 1.3
-MAGNETO_CMD = "propulsion/magneto_cmd"
-#: FGPropulsion::InitRunning: -1 starts every engine at once
-SET_RUNNING = "propulsion/set-running"
 #: FGFDMExec's script properties: trim now (from the ic/ values), and end the run
 DO_SIMPLE_TRIM = "simulation/do_simple_trim"
 TERMINATE = "simulation/terminate"

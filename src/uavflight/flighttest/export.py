@@ -8,7 +8,7 @@ from pathlib import Path
 from ..export import ExportedScript, export_plan, plan_events
 from ..jsbsim_xml.script import Event
 from ..model import Aircraft
-from ..propulsion_kinds import kind_of
+from ..propulsion import kind_of
 from .language import FlightTestScript
 from .plan import FlightPlan, plan_flight
 

@@ -13,7 +13,7 @@ from ..executor import FlownProgram
 from ..executor import fly_plan as fly
 from ..figures import cruise_figures, glide_figures, stall_figures
 from ..model import Aircraft
-from ..propulsion_kinds import kind_of
+from ..propulsion import kind_of
 from ..results import FlightResult, TimeHistory, TrimResult
 from .language import (
     ClimbSegment,
@@ -35,7 +35,7 @@ def _result(ac: Aircraft, seg: Segment, flown: FlownProgram, first: TrimResult) 
     if status == "ok" and isinstance(seg, CruiseSegment) and seg.reserve_fraction is not None \
             and np.ptp(history["time_s"]) == 0.0:
         status, message = "reserve_at_start", (
-            f"the {'battery energy' if kind_of(ac.spec).counter_prop is not None else 'fuel'} was already down "
+            f"the {kind_of(ac.spec).stored_energy_word} was already down "
             f"to {seg.reserve_fraction:.0%} of the usable when the segment started")
     figures = segment_figures(ac, seg, history)
     if status == "ok":
@@ -86,10 +86,7 @@ def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> dict[str, flo
         "tas_start_mps": float(h["tas_mps"][0]), "tas_end_mps": float(h["tas_mps"][-1]),
         "ground_distance_m": float(h["distance_m"][-1] - h["distance_m"][0]),
     }
-    if "battery_energy_used_j" in h:
-        f["energy_used_j"] = float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0])
-    else:
-        f["fuel_used_kg"] = float(h["fuel_kg"][0] - h["fuel_kg"][-1])
+    f.update(kind_of(ac.spec).energy_figures(h))
     if isinstance(seg, ClimbSegment):
         f.update(time_to_climb_s=f["duration_s"], from_altitude_m=f["altitude_start_m"],
                  to_altitude_m=min(seg.to_altitude_m, f["altitude_end_m"]),

@@ -56,7 +56,8 @@ from ..plan import (
     time_is_up,
     timer,
 )
-from ..propulsion_kinds import PropulsionKind, kind_of
+from ..propulsion import kind_of
+from ..propulsion.protocol import PropulsionKind
 from .language import (
     DEFAULT_RESERVE_MAX_S,
     DT_S,
@@ -110,8 +111,7 @@ class _Flight:
     notes: list[str] = field(default_factory=list)
 
     def energy_out(self) -> EndTest:
-        what = "the usable battery energy ran out" if self.kind.counter_prop is not None else "the fuel ran out"
-        return EndTest("energy_out", condition(*self.kind.energy_out(self.ac.spec)), what)
+        return EndTest("energy_out", condition(*self.kind.energy_out(self.ac.spec)), self.kind.energy_out_message)
 
     def restart(self) -> list[Set]:
         """A stopped engine started again (a piston after a glide); nothing for a motor."""

@@ -30,7 +30,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..propulsion import JSBSIM_STEADY_STATE_DT_S, PropellerModel, build_propulsion, kind_of
-from ..propulsion.piston import ignition
 from ..spec import AircraftSpec
 
 Vec3 = tuple[float, float, float]
@@ -39,9 +38,7 @@ Vec3 = tuple[float, float, float]
 THROTTLE_DEMAND = "systems/throttle/demand-norm"
 AP_THROTTLE = "ap/throttle-cmd-norm"
 
-# ``ignition`` stays importable from here for propulsion_kinds.py (the executor's interim copy of
-# the kinds' hooks), removed with it: the flight uses the kind's start, restart and stop.
-__all__ = ["AP_THROTTLE", "THROTTLE_DEMAND", "PropulsionXml", "g", "ignition", "location", "propeller_header",
+__all__ = ["AP_THROTTLE", "THROTTLE_DEMAND", "PropulsionXml", "g", "location", "propeller_header",
            "propeller_xml", "propulsion_element", "propulsion_xml", "throttle_channel"]
 
 
