@@ -225,7 +225,7 @@ def _print_result(args: argparse.Namespace, doc: dict, lines: list[str]) -> None
         print("\n".join(lines))
 
 
-def _figures_lines(figures: dict) -> list[str]:
+def _figures_lines(figures: dict[str, float]) -> list[str]:
     return [f"  {k:<28} {v:.6g}" for k, v in figures.items()]
 
 
@@ -254,7 +254,7 @@ def cmd_trim(args: argparse.Namespace) -> int:
 
 
 def _flight_doc(r) -> dict:
-    return {"maneuver": r.maneuver, "status": r.status, "message": r.message, "figures": r.figures}
+    return {"maneuver": r.maneuver, "status": r.status, "message": r.message, "figures": r.figures_json()}
 
 
 def _export_dir(args: argparse.Namespace) -> Path | None:
@@ -281,7 +281,7 @@ def _write_exports(flights: dict, spec, aircraft_root: Path, target: Path | None
 
 
 def _finish_flight(args: argparse.Namespace, r, out: Path | None, ac=None) -> int:
-    lines = [f"{r.maneuver}: {r.status}: {r.message}", *_figures_lines(r.figures)]
+    lines = [f"{r.maneuver}: {r.status}: {r.message}", *_figures_lines(r.figures_json())]
     if out is not None and len(r.history):
         from .report import write_histories_csv
 

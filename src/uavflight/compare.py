@@ -22,7 +22,20 @@ from . import book
 from .figures import ceilings_from_rates, peak_of_parabola
 from .model import Aircraft
 from .predict import BookAircraft, BookPrediction, max_level_speed
-from .results import Ceilings, ClimbCurve, Comparison, FlightResult, GlideSearch, LevelSpeed, TrimResult, _rel
+from .results import (
+    Ceilings,
+    ClimbCurve,
+    ClimbFigures,
+    Comparison,
+    CruiseFigures,
+    FlightResult,
+    GlideFigures,
+    GlideSearch,
+    LevelSpeed,
+    StallFigures,
+    TrimResult,
+    _rel,
+)
 
 # Tolerances on |simulated / book_as_flown - 1|, each with the physical reason it is right.
 TOL_STALL = 0.01  # C_L at stall is the table's peak; only the dynamic entry (q, alpha-dot) adds
@@ -61,15 +74,15 @@ def _pct(x: float | None) -> str:
 
 
 def compare_stall(ac: Aircraft, book_ac: BookAircraft, r: FlightResult) -> list[Comparison]:
-    if not r.ok or "stall_speed_mps" not in r.figures:
+    f = r.figures_of(StallFigures)
+    if not r.ok or f is None:
         return [failed_run("stall speed", "power off, 1 g", "m/s", r)]
-    f = r.figures
-    spec_vs = book.stall_speed(f["weight_n"], f["density_kgm3"], book_ac.wing_area_m2, book_ac.cl_max)
-    note = (f"C_L reached {f['cl_max']:.4f} against the generated C_Lmax {ac.aero.cl_max:.4f} "
-            f"at load factor {f['load_factor_at_cl_max']:.3f}; the slow entry adds pitch-rate and "
+    spec_vs = book.stall_speed(f.weight_n, f.density_kgm3, book_ac.wing_area_m2, book_ac.cl_max)
+    note = (f"C_L reached {f.cl_max:.4f} against the generated C_Lmax {ac.aero.cl_max:.4f} "
+            f"at load factor {f.load_factor_at_cl_max:.3f}; the slow entry adds pitch-rate and "
             f"alpha-dot lift, the stall speed is the 1-g speed at the C_L reached (eq. 3.5)")
-    cond = f"idle deceleration at {f['density_kgm3']:.4f} kg/m3, W = {f['weight_n']:.1f} N"
-    return [make("stall speed", cond, "m/s", f["stall_speed_mps"], spec_vs, spec_vs, TOL_STALL, note,
+    cond = f"idle deceleration at {f.density_kgm3:.4f} kg/m3, W = {f.weight_n:.1f} N"
+    return [make("stall speed", cond, "m/s", f.stall_speed_mps, spec_vs, spec_vs, TOL_STALL, note,
                  spec_tolerance=TOL_STALL)]
 
 
@@ -213,33 +226,33 @@ def compare_level_speed(ac: Aircraft, book_ac: BookAircraft, r: LevelSpeed,
 
 
 def compare_glide(ac: Aircraft, book_ac: BookAircraft, r: FlightResult) -> list[Comparison]:
-    if not r.ok or "glide_ratio" not in r.figures:
+    f = r.figures_of(GlideFigures)
+    if not r.ok or f is None:
         return [failed_run("glide ratio", "power off", "-", r)]
-    f = r.figures
-    q = 0.5 * f["density_kgm3"] * f["tas_mps"] ** 2
-    cl = f["lift_n"] / (q * book_ac.wing_area_m2)
+    q = 0.5 * f.density_kgm3 * f.tas_mps ** 2
+    cl = f.lift_n / (q * book_ac.wing_area_m2)
     af = _glide_as_flown_ratio(book_ac, f)  # the windmilling propeller's drag as flown
     spec = book.max_lift_to_drag(book_ac.aspect_ratio, book_ac.oswald_efficiency, book_ac.cd0)
-    prop_drag = -f["thrust_n"]
-    note = (f"windmilling propeller drag {prop_drag:.2f} N against airframe drag {f['drag_n']:.2f} N: the book's "
+    prop_drag = -f.thrust_n
+    note = (f"windmilling propeller drag {prop_drag:.2f} N against airframe drag {f.drag_n:.2f} N: the book's "
             f"(L/D)max has no propeller, the as-flown prediction adds it; C_L flown {cl:.3f}")
-    cond = f"power off, {f['tas_mps']:.2f} m/s, {f['altitude_mean_m']:.0f} m"
-    sink_af = f["tas_mps"] / math.sqrt(1 + af**2)
-    sink_spec = f["tas_mps"] / math.sqrt(1 + spec**2)
+    cond = f"power off, {f.tas_mps:.2f} m/s, {f.altitude_mean_m:.0f} m"
+    sink_af = f.tas_mps / math.sqrt(1 + af**2)
+    sink_spec = f.tas_mps / math.sqrt(1 + spec**2)
     return [
-        make("glide ratio", cond, "-", f["glide_ratio"], float(spec), af, TOL_GLIDE, note),
-        make("sink rate", cond, "m/s", f["sink_rate_mps"], sink_spec, sink_af, TOL_GLIDE,
+        make("glide ratio", cond, "-", f.glide_ratio, float(spec), af, TOL_GLIDE, note),
+        make("sink rate", cond, "m/s", f.sink_rate_mps, sink_spec, sink_af, TOL_GLIDE,
              "V sin(gamma) with tan(gamma) = 1 / (L/D)"),
     ]
 
 
-def _glide_as_flown_ratio(book_ac: BookAircraft, f: dict) -> float:
+def _glide_as_flown_ratio(book_ac: BookAircraft, f: GlideFigures) -> float:
     """L / (D - T) with the book's polar at the C_L flown and the windmilling propeller as flown."""
-    q = 0.5 * f["density_kgm3"] * f["tas_mps"] ** 2
+    q = 0.5 * f.density_kgm3 * f.tas_mps ** 2
     s = book_ac.wing_area_m2
-    cl = f["lift_n"] / (q * s)
+    cl = f.lift_n / (q * s)
     cd_book = book_ac.cd0 + cl**2 / (math.pi * book_ac.aspect_ratio * book_ac.oswald_efficiency)
-    return cl / (cd_book - f["thrust_n"] / (q * s))
+    return cl / (cd_book - f.thrust_n / (q * s))
 
 
 def compare_best_glide(book_ac: BookAircraft, search: GlideSearch) -> list[Comparison]:
@@ -247,15 +260,15 @@ def compare_best_glide(book_ac: BookAircraft, search: GlideSearch) -> list[Compa
     if search.status != "ok":
         return [Comparison("best glide ratio", f"power off, {search.altitude_m:.0f} m", "-", math.nan, None, None,
                            TOL_GLIDE, False, f"the glides did not complete: {search.message}")]
-    ok = [g for g in search.glides if g.ok and "glide_ratio" in g.figures]
-    speeds = np.array([g.figures["tas_mps"] for g in ok])
-    af_speed, af_ratio = peak_of_parabola(speeds, np.array([_glide_as_flown_ratio(book_ac, g.figures) for g in ok]))
-    f0 = ok[len(ok) // 2].figures
-    v_ld = float(book.speed_for_max_lift_to_drag(f0["weight_n"], f0["density_kgm3"], book_ac.wing_area_m2,
+    ok = [f for g in search.glides if g.ok and (f := g.figures_of(GlideFigures)) is not None]
+    speeds = np.array([f.tas_mps for f in ok])
+    af_speed, af_ratio = peak_of_parabola(speeds, np.array([_glide_as_flown_ratio(book_ac, f) for f in ok]))
+    f0 = ok[len(ok) // 2]
+    v_ld = float(book.speed_for_max_lift_to_drag(f0.weight_n, f0.density_kgm3, book_ac.wing_area_m2,
                                                  book_ac.aspect_ratio, book_ac.oswald_efficiency, book_ac.cd0))
     cond = f"power off, {len(ok)} glides {speeds.min():.1f}-{speeds.max():.1f} m/s, {search.altitude_m:.0f} m"
-    windmill = -f0["thrust_n"] / f0["drag_n"]
-    v_stall = float(book.stall_speed(f0["weight_n"], f0["density_kgm3"], book_ac.wing_area_m2, book_ac.cl_max))
+    windmill = -f0.thrust_n / f0.drag_n
+    v_stall = float(book.stall_speed(f0.weight_n, f0.density_kgm3, book_ac.wing_area_m2, book_ac.cl_max))
     if v_ld < 1.1 * v_stall:
         note = (f"not checked: the book's (L/D)max speed {v_ld:.2f} m/s is below 1.1 V_stall = {1.1 * v_stall:.2f} "
                 f"m/s (its C_L is beyond what can be glided at), so the best glide flown is at the slowest speed "
@@ -281,20 +294,20 @@ def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: st
     """Range, endurance and the fuel (or energy) of a constant-C_L (or constant-speed) leg: the
     rows are the propulsion kind's (:meth:`uavflight.propulsion.PropulsionKind.cruise_comparisons`),
     the condition and whether the spec column is checked are the leg's."""
-    if not r.ok or "range_m" not in r.figures:
+    f = r.figures_of(CruiseFigures)
+    if not r.ok or f is None:
         return [failed_run(f"{leg} range", leg, "m", r)]
-    f = r.figures
-    cond = (f"{leg}, {f['altitude_mean_m']:.0f} m, C_L {f['cl_mean']:.3f}, "
-            f"{f['tas_start_mps']:.1f} to {f['tas_end_mps']:.1f} m/s")
+    cond = (f"{leg}, {f.altitude_mean_m:.0f} m, C_L {f.cl_mean:.3f}, "
+            f"{f.tas_start_mps:.1f} to {f.tas_end_mps:.1f} m/s")
     # The spec-constant book holds to TOL_SPEC only where the generated propulsion realises the spec:
     # near the propeller's design advance ratio. Elsewhere the gap is eta(J), shown, not checked.
-    eta_dev = f["propeller_efficiency"] / book_ac.propeller_efficiency - 1.0
+    eta_dev = f.propeller_efficiency / book_ac.propeller_efficiency - 1.0
     spec_tol: float | None = TOL_SPEC
     spec_note = ""
     if abs(eta_dev) > SPEC_REALISED:
         spec_tol = None
-        spec_note = (f" Spec column not checked: the fixed-pitch propeller runs at J = {f['advance_ratio_mean']:.3f}, "
-                     f"off its design point, with eta {f['propeller_efficiency']:.3f} ({_pct(eta_dev)} from the "
+        spec_note = (f" Spec column not checked: the fixed-pitch propeller runs at J = {f.advance_ratio_mean:.3f}, "
+                     f"off its design point, with eta {f.propeller_efficiency:.3f} ({_pct(eta_dev)} from the "
                      f"spec's {book_ac.propeller_efficiency:.2f}).")
     return [make(row.quantity, cond, row.unit, row.simulated, row.book_spec, row.book_as_flown, row.tolerance,
                  row.note, spec_tolerance=row.spec_tolerance)
@@ -303,10 +316,10 @@ def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: st
 
 def compare_climb_leg(book_ac: BookAircraft, r: FlightResult) -> list[Comparison]:
     """Time to climb against the book's integral of dh / ROC(h) at the flown speed."""
-    if r.status != "ok" or "time_to_climb_s" not in r.figures:
+    f = r.figures_of(ClimbFigures)
+    if r.status != "ok" or f is None:
         return [failed_run("time to climb", "full throttle", "s", r)]
-    f = r.figures
-    h0, h1 = f["from_altitude_m"], f["to_altitude_m"]
+    h0, h1 = f.from_altitude_m, f.to_altitude_m
     hist = r.history
     alt = hist["altitude_m"]
     grid = np.linspace(h0, h1, 50)
@@ -324,8 +337,8 @@ def compare_climb_leg(book_ac: BookAircraft, r: FlightResult) -> list[Comparison
         roc_spec.append((p_a - d * v) / w)
     t_af = float(np.trapezoid(1.0 / np.maximum(roc_af, 1e-3), grid))
     t_spec = float(np.trapezoid(1.0 / np.maximum(roc_spec, 1e-3), grid))
-    return [make("time to climb", f"full throttle {h0:.0f} to {h1:.0f} m at {f['tas_mps']:.2f} m/s", "s",
-                 f["time_to_climb_s"], t_spec, t_af, TOL_CLIMB,
+    return [make("time to climb", f"full throttle {h0:.0f} to {h1:.0f} m at {f.tas_mps:.2f} m/s", "s",
+                 f.time_to_climb_s, t_spec, t_af, TOL_CLIMB,
                  "integral of dh / ROC(h) with eq. 4.6 at the flown speed; thrust as flown at each altitude")]
 
 

@@ -16,7 +16,7 @@ from . import units as u
 from .atmosphere import equivalent_airspeed
 from .model import Aircraft
 from .propulsion.protocol import PropulsionKind
-from .results import Ceilings, TimeHistory
+from .results import Ceilings, ClimbFigures, CruiseFigures, GlideFigures, StallFigures, TimeHistory
 
 CEILING_LIMIT_M = 20000.0  # the ISA on both sides is modelled to 20 km [m]
 #: The stall's entry rate is taken from this multiple of the minimum speed down to it, as FAA
@@ -87,7 +87,7 @@ def ceilings_from_rates(altitudes_m: list[float], max_rates_mps: list[float],
     return Ceilings("ok", message, tuple(h.tolist()), tuple(rocs.tolist()), service, absolute, tuple(beyond))
 
 
-def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
+def cruise_figures(ac: Aircraft, h: TimeHistory) -> CruiseFigures:
     """Range, endurance and the as-flown averages the book's range check needs, from a history.
 
     eta = int(T V) / int(P_e); the fuel or energy used, its constant (c = fuel weight / int(P_e),
@@ -101,28 +101,27 @@ def cruise_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
     shaft_energy = float(np.trapezoid(h["shaft_power_w"], t))
     w = h["weight_n"]
     lift_to_drag = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
-    fig = {
-        "range_m": air_distance,
-        "ground_distance_m": float(h["distance_m"][-1] - h["distance_m"][0]),
-        "endurance_s": float(t[-1]),
-        "propeller_efficiency": thrust_power / shaft_energy if shaft_energy > 0 else math.nan,
-        "mean_shaft_power_w": shaft_energy / t[-1] if t[-1] > 0 else math.nan,
-        "shaft_energy_j": shaft_energy,
-        "weight_start_n": float(w[0]),
-        "weight_end_n": float(w[-1]),
-        "altitude_mean_m": float(np.mean(h["altitude_m"])),
-        "altitude_max_dev_m": float(np.max(np.abs(h["altitude_m"] - h["altitude_m"][0]))),
-        "tas_start_mps": float(v[0]),
-        "tas_end_mps": float(v[-1]),
-        "tas_mean_mps": air_distance / t[-1] if t[-1] > 0 else math.nan,
-        "density_kgm3": float(np.mean(h["density_kgm3"])),
-        "cl_mean": float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
-        "advance_ratio_mean": float(np.mean(h["advance_ratio"])),
-    }
     # the energy part is the propulsion kind's: fuel and c, or battery energy (the L/D average too,
     # since the weighting that makes the book's range exact depends on whether the weight falls)
-    fig.update(ac.propulsion_kind.cruise_energy_figures(h, t, shaft_energy, lift_to_drag))
-    return fig
+    return CruiseFigures(
+        range_m=air_distance,
+        ground_distance_m=float(h["distance_m"][-1] - h["distance_m"][0]),
+        endurance_s=float(t[-1]),
+        propeller_efficiency=thrust_power / shaft_energy if shaft_energy > 0 else math.nan,
+        mean_shaft_power_w=shaft_energy / t[-1] if t[-1] > 0 else math.nan,
+        shaft_energy_j=shaft_energy,
+        weight_start_n=float(w[0]),
+        weight_end_n=float(w[-1]),
+        altitude_mean_m=float(np.mean(h["altitude_m"])),
+        altitude_max_dev_m=float(np.max(np.abs(h["altitude_m"] - h["altitude_m"][0]))),
+        tas_start_mps=float(v[0]),
+        tas_end_mps=float(v[-1]),
+        tas_mean_mps=air_distance / t[-1] if t[-1] > 0 else math.nan,
+        density_kgm3=float(np.mean(h["density_kgm3"])),
+        cl_mean=float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
+        advance_ratio_mean=float(np.mean(h["advance_ratio"])),
+        **ac.propulsion_kind.cruise_energy_figures(h, t, shaft_energy, lift_to_drag),
+    )
 
 
 def _entry_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray) -> float:
@@ -148,8 +147,8 @@ def _peak_rate_mps2(time_s: np.ndarray, eas_mps: np.ndarray, window_s: float = 1
     return float(np.max((eas_mps[ok] - eas_mps[j[ok]]) / (time_s[j[ok]] - time_s[ok])))
 
 
-def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
-    """A stall run's figures from its history [SI] (empty for fewer than three samples).
+def stall_figures(ac: Aircraft, h: TimeHistory) -> StallFigures | None:
+    """A stall run's figures from its history [SI] (None for fewer than three samples).
 
     C_Lmax is the largest aerodynamic lift coefficient reached, ``stall_speed_mps`` the 1-g speed
     at that C_L and the weight at the time (eq. 3.5, the book's definition). ``minimum_eas_mps``
@@ -160,65 +159,64 @@ def stall_figures(ac: Aircraft, h: TimeHistory) -> dict[str, float]:
     any 1 s of the entry.
     """
     if len(h) <= 2:
-        return {}
+        return None
     cl = h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2)
     j = int(np.argmax(cl))
     eas = equivalent_airspeed(h["tas_mps"], h["density_kgm3"])
     k = int(np.argmin(eas[: j + 1]))
-    return {
-        "cl_max": float(cl[j]),
-        "alpha_at_cl_max_rad": float(h["alpha_rad"][j]),
-        "stall_speed_mps": float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
-                                                  cl[j])),
-        "tas_at_cl_max_mps": float(h["tas_mps"][j]),
-        "weight_n": float(h["weight_n"][j]),
-        "density_kgm3": float(h["density_kgm3"][j]),
-        "load_factor_at_cl_max": float(h["lift_n"][j] / h["weight_n"][j]),
-        "minimum_tas_mps": float(h["tas_mps"][k]),
-        "minimum_eas_mps": float(eas[k]),
-        "density_at_minimum_kgm3": float(h["density_kgm3"][k]),
-        "deceleration_mps2": _entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-        "peak_deceleration_mps2": _peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
-    }
+    return StallFigures(
+        cl_max=float(cl[j]),
+        alpha_at_cl_max_rad=float(h["alpha_rad"][j]),
+        stall_speed_mps=float(book.stall_speed(h["weight_n"][j], h["density_kgm3"][j], ac.spec.wing.area_m2,
+                                               cl[j])),
+        tas_at_cl_max_mps=float(h["tas_mps"][j]),
+        weight_n=float(h["weight_n"][j]),
+        density_kgm3=float(h["density_kgm3"][j]),
+        load_factor_at_cl_max=float(h["lift_n"][j] / h["weight_n"][j]),
+        minimum_tas_mps=float(h["tas_mps"][k]),
+        minimum_eas_mps=float(eas[k]),
+        density_at_minimum_kgm3=float(h["density_kgm3"][k]),
+        deceleration_mps2=_entry_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+        peak_deceleration_mps2=_peak_rate_mps2(h["time_s"][: k + 1], eas[: k + 1]),
+    )
 
 
 def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, tas_mps: float,
-                  kind: PropulsionKind) -> dict[str, float]:
+                  kind: PropulsionKind) -> ClimbFigures | None:
     """A climb to altitude's figures: the time to climb, interpolated to the target between the
     samples either side of it (or to the end of the run, short of it), and the energy used up to
-    there [SI]; empty for fewer than two samples."""
+    there [SI]; None for fewer than two samples."""
     if len(h) <= 1:
-        return {}
+        return None
     alt, time = h["altitude_m"], h["time_s"]
     reached = alt >= to_altitude_m
     j = int(np.argmax(reached)) if reached.any() else len(alt) - 1
     t_climb = float(np.interp(to_altitude_m, alt[: j + 1], time[: j + 1]) - time[0]) if reached.any() \
         else float(time[j] - time[0])
-    figures = {"time_to_climb_s": t_climb, "from_altitude_m": from_altitude_m,
-               "to_altitude_m": float(min(to_altitude_m, alt[j])), "tas_mps": tas_mps}
     to_target = TimeHistory({name: values[: j + 1] for name, values in h.channels.items()})
-    figures.update(kind.energy_figures(to_target))  # fuel or battery energy, up to the target
-    return figures
+    return ClimbFigures(time_to_climb_s=t_climb, from_altitude_m=from_altitude_m,
+                        to_altitude_m=float(min(to_altitude_m, alt[j])), tas_mps=tas_mps,
+                        **kind.energy_figures(to_target))  # fuel or battery energy, up to the target
 
 
-def glide_figures(h: TimeHistory, ratio_not_gliding: float = math.nan) -> dict[str, float]:
+def glide_figures(h: TimeHistory, ratio_not_gliding: float = math.nan) -> GlideFigures | None:
     """A power-off glide's figures, averaged over the second half of the run once the path has
     settled: glide ratio (``ratio_not_gliding`` when the aircraft does not sink), sink rate,
-    speed and the forces [SI]; empty for five samples or fewer."""
+    speed and the forces [SI]; None for five samples or fewer."""
     if len(h) <= 4:
-        return {}
+        return None
     t = h["time_s"]
     half = t >= t[0] + 0.5 * (t[-1] - t[0])
     sink = -float(np.mean(h["climb_rate_mps"][half]))
     horizontal = float(np.mean(h["tas_mps"][half] * np.cos(h["gamma_rad"][half])))
-    return {
-        "glide_ratio": horizontal / sink if sink > 0 else ratio_not_gliding,
-        "sink_rate_mps": sink,
-        "tas_mps": float(np.mean(h["tas_mps"][half])),
-        "altitude_mean_m": float(np.mean(h["altitude_m"][half])),
-        "density_kgm3": float(np.mean(h["density_kgm3"][half])),
-        "lift_n": float(np.mean(h["lift_n"][half])),
-        "drag_n": float(np.mean(h["drag_n"][half])),
-        "thrust_n": float(np.mean(h["thrust_n"][half])),
-        "weight_n": float(np.mean(h["weight_n"][half])),
-    }
+    return GlideFigures(
+        glide_ratio=horizontal / sink if sink > 0 else ratio_not_gliding,
+        sink_rate_mps=sink,
+        tas_mps=float(np.mean(h["tas_mps"][half])),
+        altitude_mean_m=float(np.mean(h["altitude_m"][half])),
+        density_kgm3=float(np.mean(h["density_kgm3"][half])),
+        lift_n=float(np.mean(h["lift_n"][half])),
+        drag_n=float(np.mean(h["drag_n"][half])),
+        thrust_n=float(np.mean(h["thrust_n"][half])),
+        weight_n=float(np.mean(h["weight_n"][half])),
+    )

@@ -17,6 +17,7 @@ from __future__ import annotations
 import logging
 import math
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
@@ -54,7 +55,9 @@ from .results import (
     Ceilings,
     ClimbCurve,
     ClimbPoint,
+    CruiseFigures,
     FlightResult,
+    GlideFigures,
     GlideSearch,
     LevelSpeed,
     Progress,
@@ -349,7 +352,7 @@ def stall_plan(ac: Aircraft, altitude_m: float, tas_mps: float, dt_s: float = DE
 
 
 def _failed_trim(maneuver: str, t: TrimResult) -> FlightResult:
-    return FlightResult(maneuver, "trim_failed", t.message, TimeHistory({}), {}, t)
+    return FlightResult(maneuver, "trim_failed", t.message, TimeHistory({}), None, t)
 
 
 def climb(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_mps: float,
@@ -359,7 +362,7 @@ def climb(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_mps: f
     point = steady_climb(ac, from_altitude_m, tas_mps, dt_s)
     if point.status != "ok":
         t = point.trim or trim(ac, from_altitude_m, tas_mps, 0.0, dt_s)
-        return FlightResult("climb", "trim_failed", point.message, TimeHistory({}), {}, t)
+        return FlightResult("climb", "trim_failed", point.message, TimeHistory({}), None, t)
     plan = climb_plan(ac, from_altitude_m, to_altitude_m, tas_mps, point.trim.gamma_rad, dt_s, sample_s, max_time_s)
     status, message, h, t, _ = _flown(ac, plan, progress)
     if status == "trim_failed":
@@ -399,9 +402,9 @@ def cruise(ac: Aircraft, altitude_m: float, cl: float | None = None, tas_mps: fl
     status, message, h, t, _ = _flown(ac, plan, progress)
     if status == "trim_failed":
         return _failed_trim(maneuver, t)
-    figures = cruise_figures(ac, h) if len(h) > 2 else {}
-    if cl is not None:
-        figures["cl_cmd"] = cl
+    figures = cruise_figures(ac, h) if len(h) > 2 else None
+    if cl is not None and figures is not None:
+        figures = replace(figures, cl_cmd=cl)
     if status == "ok":
         what = kind_of(ac.spec).energy_word
         until = f"{reserve_fraction:.0%} of the usable {what} remained" if reserve_fraction > 0 else \
@@ -429,8 +432,7 @@ def loiter(ac: Aircraft, altitude_m: float, reserve_fraction: float = 0.0, dt_s:
     cl = loiter_lift_coefficient(ac)
     r = cruise(ac, altitude_m, cl=cl, reserve_fraction=reserve_fraction, dt_s=dt_s, sample_s=sample_s,
                maneuver="loiter", progress=progress)
-    figures = dict(r.figures)
-    figures["cl_book_endurance"] = cl_book
+    figures = replace(r.figures, cl_book_endurance=cl_book) if isinstance(r.figures, CruiseFigures) else None
     message = r.message
     if cl < cl_book:
         message += (f"; the book's endurance C_L {cl_book:.3f} is beyond 0.9 C_Lmax, flew "
@@ -463,12 +465,12 @@ def best_glide(ac: Aircraft, altitude_m: float, speed_factors: tuple[float, ...]
     centre = max(v_ld, 1.2 * vs)  # the (L/D)max speed, or the slowest comfortable one above stall
     speeds = [f * centre for f in speed_factors if f * centre >= 1.1 * vs]
     glides = tuple(glide(ac, altitude_m, v, duration_s, progress=progress) for v in speeds)
-    ok = [g for g in glides if g.ok and "glide_ratio" in g.figures]
+    ok = [(g, f) for g in glides if g.ok and (f := g.figures_of(GlideFigures)) is not None]
     if len(ok) < 2:
         reason = next((g.message for g in glides if not g.ok), "too few glides above 1.1 V_stall")
         return GlideSearch("failed", f"best glide: {reason}", altitude_m, glides, math.nan, math.nan)
-    v_best, ratio_best = peak_of_parabola(np.array([g.figures["tas_mps"] for g in ok]),
-                                          np.array([g.figures["glide_ratio"] for g in ok]))
+    v_best, ratio_best = peak_of_parabola(np.array([f.tas_mps for _, f in ok]),
+                                          np.array([f.glide_ratio for _, f in ok]))
     return GlideSearch("ok", f"best of {len(ok)} power-off glides", altitude_m, glides, ratio_best, v_best)
 
 
@@ -499,8 +501,8 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
     if status == "stall_not_reached":
         status = "ok"  # judged below from the highest alpha reached, as the figures say
     figures = stall_figures(ac, h)
-    if figures:
-        cl_max = figures["cl_max"]
+    if figures is not None:
+        cl_max = figures.cl_max
         if status == "ok" and float(np.max(h["alpha_rad"])) < ac.aero.alpha_stall_rad:
             status = "stall_not_reached"
             message = (f"stall: the aircraft sank {STALL_HEIGHT_ALLOWANCE_M:.0f} m before alpha reached the stall "
@@ -508,7 +510,7 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
                        f"{math.degrees(float(np.max(h['alpha_rad']))):.1f} deg); C_L peaked at {cl_max:.3f}")
         elif status == "ok":
             message = (f"stall: C_Lmax {cl_max:.3f} reached at alpha "
-                       f"{math.degrees(figures['alpha_at_cl_max_rad']):.1f} deg")
+                       f"{math.degrees(figures.alpha_at_cl_max_rad):.1f} deg")
         elif status == "time_limit":
             message = f"stall: the elevator could not reach the stall within the time limit; C_L peaked at {cl_max:.3f}"
     return FlightResult("stall", status, message, h, figures, t, plan)

@@ -31,7 +31,16 @@ from .maneuvers import (
 )
 from .model import Aircraft
 from .predict import BookPrediction, book_aircraft_from_spec, predict
-from .results import ClimbCurve, Comparison, FlightResult, MissionResult, Progress, TimeHistory
+from .results import (
+    ClimbCurve,
+    Comparison,
+    CruiseFigures,
+    FlightResult,
+    GlideFigures,
+    MissionResult,
+    Progress,
+    TimeHistory,
+)
 from .spec import AircraftSpec
 
 #: Highest altitude the climb curves are flown at: electric aircraft, which lose no power with
@@ -98,7 +107,9 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
     flights["climb"] = climb(ac, 0.0, plan.cruise_altitude_m, best_v, progress=progress)
     flights["cruise"] = cruise(ac, plan.cruise_altitude_m, reserve_fraction=plan.reserve_fraction,
                                progress=progress)
-    if loiter_lift_coefficient(ac) > flights["cruise"].figures.get("cl_cmd", 0.0) + 1e-6:
+    cruise_fig = flights["cruise"].figures_of(CruiseFigures)
+    cl_cruise = cruise_fig.cl_cmd if cruise_fig is not None and cruise_fig.cl_cmd is not None else 0.0
+    if loiter_lift_coefficient(ac) > cl_cruise + 1e-6:
         flights["loiter"] = loiter(ac, plan.cruise_altitude_m, reserve_fraction=plan.reserve_fraction,
                                    progress=progress)
     else:
@@ -107,12 +118,12 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
             "loiter", cruise_leg.status,
             "loiter: the book's endurance C_L and the (L/D)max C_L are both beyond 0.9 C_Lmax, so both legs fly "
             "0.9 C_Lmax: the cruise is the loiter (its figures, not flown twice)",
-            TimeHistory({}), dict(cruise_leg.figures), cruise_leg.trim)
+            TimeHistory({}), cruise_leg.figures, cruise_leg.trim)
     glides = best_glide(ac, plan.glide_altitude_m, progress=progress)
     # the time-history glide is the one flown nearest the book's best-glide speed
-    flown_glides = [g for g in glides.glides if "tas_mps" in g.figures]
+    flown_glides = [(g, f) for g in glides.glides if (f := g.figures_of(GlideFigures)) is not None]
     v_ld = ac.speed_for_max_lift_to_drag_mps(plan.glide_altitude_m)
-    flights["glide"] = (min(flown_glides, key=lambda g: abs(g.figures["tas_mps"] - v_ld)) if flown_glides
+    flights["glide"] = (min(flown_glides, key=lambda gf: abs(gf[1].tas_mps - v_ld))[0] if flown_glides
                         else glide(ac, plan.glide_altitude_m))
     flights["stall"] = stall(ac, plan.stall_altitude_m, progress=progress)
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from .predict import BookPrediction
 from .propulsion import kind_of
-from .results import Comparison, FlightResult, MissionResult, Progress
+from .results import Comparison, FlightResult, MissionResult, Progress, SegmentFigures
 from .spec import NAME_PATTERN
 from .units import HOUR
 
@@ -400,7 +400,7 @@ def report_blocks(result: MissionResult, figures: Mapping[str, Path]) -> list:
     b.append(("h2", "Flight segments"))
     rows, cls = [], []
     for seg, f in result.flights.items():
-        rows.append((seg, f.maneuver, f.status, f.message, str(len(f.history)), _figure_text(f.figures)))
+        rows.append((seg, f.maneuver, f.status, f.message, str(len(f.history)), _figure_text(f.figures_json())))
         cls.append("" if f.ok else "fail")
     b.append(_Table(("segment", "maneuver", "status", "message", "samples", "figures"), tuple(rows), tuple(cls)))
 
@@ -800,7 +800,8 @@ def script_report_blocks(run, figures: Mapping[str, Path]) -> list:
     rows, cls = [], []
     for name, f in run.flights.items():
         rows.append((name, f.maneuver, f.status, f.message, str(len(f.history)),
-                     num(f.figures.get("duration_s")), _figure_text(f.figures)))
+                     num(f.figures.duration_s if isinstance(f.figures, SegmentFigures) else None),
+                     _figure_text(f.figures_json())))
         cls.append("" if f.ok else "fail")
     b.append(_Table(("segment", "kind", "status", "message", "samples", "duration [s]", "figures"), tuple(rows),
                     tuple(cls)))

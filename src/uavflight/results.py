@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
@@ -127,6 +127,217 @@ class TimeHistory:
         return len(self.channels.get("time_s", ()))
 
 
+@dataclass(frozen=True, kw_only=True)
+class FigureSet:
+    """The figures a flight yields, SI with the unit in each name; the base of the typed sets.
+
+    Fields are keyword-only so the optional ones (those of one propulsion kind, a command that
+    was not held) can sit where today's JSON puts them rather than at the end.
+    """
+
+    def to_json(self) -> dict[str, float]:
+        """The figures by name, in field order, leaving out those that do not apply (None)."""
+        out: dict[str, float] = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if v is not None and not isinstance(v, FigureSet):
+                out[f.name] = v
+        return out
+
+    def value(self, name: str) -> float | None:
+        """The figure called ``name`` [SI], or None when there is no such figure here.
+
+        Only for a figure a user names in text (a flight-test script's ``quantity:``); code reads
+        the attributes.
+        """
+        if name not in {f.name for f in fields(self)}:
+            return None
+        v = getattr(self, name)
+        return None if isinstance(v, FigureSet) else v
+
+
+@dataclass(frozen=True, kw_only=True)
+class ClimbFigures(FigureSet):
+    """A climb to altitude: the time to climb and the fuel or energy used up to the target."""
+
+    #: time from the start to the target altitude (or to the end of the run, short of it) [s]
+    time_to_climb_s: float
+    #: altitude the climb started from [m]
+    from_altitude_m: float
+    #: altitude reached: the target, or the highest flown when short of it [m]
+    to_altitude_m: float
+    #: true airspeed the climb was flown at [m/s]
+    tas_mps: float
+    #: fuel burnt up to the target (piston; None otherwise) [kg]
+    fuel_used_kg: float | None = None
+    #: battery energy drawn up to the target (electric; None otherwise) [J]
+    energy_used_j: float | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class CruiseFigures(FigureSet):
+    """A cruise or loiter leg: range, endurance and the as-flown averages the book's check needs."""
+
+    #: air distance flown, int(V cos(gamma) dt) [m]
+    range_m: float
+    #: ground distance flown [m]
+    ground_distance_m: float
+    #: time flown [s]
+    endurance_s: float
+    #: as-flown propeller efficiency, int(T V) / int(P_shaft) [-]
+    propeller_efficiency: float
+    #: time-mean shaft power [W]
+    mean_shaft_power_w: float
+    #: shaft energy, int(P_shaft dt) [J]
+    shaft_energy_j: float
+    #: weight at the start [N]
+    weight_start_n: float
+    #: weight at the end [N]
+    weight_end_n: float
+    #: mean altitude [m]
+    altitude_mean_m: float
+    #: largest departure from the starting altitude [m]
+    altitude_max_dev_m: float
+    #: true airspeed at the start [m/s]
+    tas_start_mps: float
+    #: true airspeed at the end [m/s]
+    tas_end_mps: float
+    #: mean true airspeed, air distance / time [m/s]
+    tas_mean_mps: float
+    #: mean air density [kg/m^3]
+    density_kgm3: float
+    #: mean aerodynamic lift coefficient [-]
+    cl_mean: float
+    #: mean propeller advance ratio [-]
+    advance_ratio_mean: float
+    #: fuel burnt (piston; None otherwise) [kg]
+    fuel_used_kg: float | None = None
+    #: as-flown c = fuel weight / int(P_shaft), eq. 4.7 integrated (piston; None otherwise) [1/m]
+    sfc_per_m: float | None = None
+    #: battery energy counted by the battery (electric; None otherwise) [J]
+    energy_used_j: float | None = None
+    #: integral of the drawn battery power (electric; None otherwise) [J]
+    battery_energy_j: float | None = None
+    #: mean L/D, weighted as the kind's book range needs (ln W for piston, time for electric) [-]
+    lift_to_drag: float
+    #: time-mean drag power D V (electric; None otherwise) [W]
+    mean_drag_power_w: float | None = None
+    #: lift coefficient held (None when the leg held a speed instead) [-]
+    cl_cmd: float | None = None
+    #: the book's endurance C_L, C_Di = 3 C_D0 (a loiter's; None otherwise) [-]
+    cl_book_endurance: float | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class GlideFigures(FigureSet):
+    """A power-off glide, averaged over the second half of the run once the path has settled."""
+
+    #: horizontal speed / sink rate (a set value when the aircraft does not sink) [-]
+    glide_ratio: float
+    #: sink rate, positive down [m/s]
+    sink_rate_mps: float
+    #: mean true airspeed [m/s]
+    tas_mps: float
+    #: mean altitude [m]
+    altitude_mean_m: float
+    #: mean air density [kg/m^3]
+    density_kgm3: float
+    #: mean lift [N]
+    lift_n: float
+    #: mean drag [N]
+    drag_n: float
+    #: mean thrust (negative: the windmilling propeller's drag) [N]
+    thrust_n: float
+    #: mean weight [N]
+    weight_n: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class StallFigures(FigureSet):
+    """A stall entry: C_Lmax, the 1-g stall speed and the certification minimum speed and rates."""
+
+    #: largest aerodynamic lift coefficient reached [-]
+    cl_max: float
+    #: angle of attack at C_Lmax [rad]
+    alpha_at_cl_max_rad: float
+    #: 1-g speed at C_Lmax and the weight at the time, eq. 3.5 [m/s]
+    stall_speed_mps: float
+    #: true airspeed at C_Lmax [m/s]
+    tas_at_cl_max_mps: float
+    #: weight at C_Lmax [N]
+    weight_n: float
+    #: air density at C_Lmax [kg/m^3]
+    density_kgm3: float
+    #: lift / weight at C_Lmax [-]
+    load_factor_at_cl_max: float
+    #: minimum true airspeed up to the stall [m/s]
+    minimum_tas_mps: float
+    #: minimum equivalent airspeed up to the stall [m/s]
+    minimum_eas_mps: float
+    #: air density at the minimum speed [kg/m^3]
+    density_at_minimum_kgm3: float
+    #: entry rate from 1.1 x the minimum speed down to it [m/s^2]
+    deceleration_mps2: float
+    #: largest speed reduction rate over any 1 s of the entry [m/s^2]
+    peak_deceleration_mps2: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class SegmentFigures(FigureSet):
+    """A flight-test segment: the figures every segment has, and its kind's part when it has one."""
+
+    #: time flown [s]
+    duration_s: float
+    #: altitude at the start [m]
+    altitude_start_m: float
+    #: altitude at the end [m]
+    altitude_end_m: float
+    #: true airspeed at the start [m/s]
+    tas_start_mps: float
+    #: true airspeed at the end [m/s]
+    tas_end_mps: float
+    #: ground distance flown [m]
+    ground_distance_m: float
+    #: fuel burnt (piston; None otherwise) [kg]
+    fuel_used_kg: float | None = None
+    #: battery energy drawn (electric; None otherwise) [J]
+    energy_used_j: float | None = None
+    #: a climb segment's figures
+    climb: ClimbFigures | None = None
+    #: a cruise segment's figures (None for one of too few samples)
+    cruise: CruiseFigures | None = None
+    #: a glide segment's figures (None for one of too few samples)
+    glide: GlideFigures | None = None
+    #: a stall segment's figures (None for one of too few samples)
+    stall: StallFigures | None = None
+
+    @property
+    def part(self) -> ClimbFigures | CruiseFigures | GlideFigures | StallFigures | None:
+        """The kind's own figures, or None for a kind without (trim, doublet) or too few samples."""
+        return self.climb or self.cruise or self.glide or self.stall
+
+    def to_json(self) -> dict[str, float]:
+        """The common figures, then the part's; a figure in both keeps its common place and takes
+        the part's value (the same quantity, computed from the same history)."""
+        out = super().to_json()
+        if self.part is not None:
+            out.update(self.part.to_json())
+        return out
+
+    def value(self, name: str) -> float | None:
+        """The figure called ``name`` [SI]: the segment's own, else its part's; None if neither."""
+        own = super().value(name)
+        if own is not None or self.part is None:
+            return own
+        return self.part.value(name)
+
+
+#: Any of the typed figure sets a flight yields.
+Figures = ClimbFigures | CruiseFigures | GlideFigures | StallFigures | SegmentFigures
+_F = TypeVar("_F", ClimbFigures, CruiseFigures, GlideFigures, StallFigures)
+
+
+
 @dataclass(frozen=True)
 class FlightResult:
     """A flown segment (climb, cruise, loiter, glide, stall): outcome, figures and history."""
@@ -135,7 +346,8 @@ class FlightResult:
     status: str  # "ok", "trim_failed", "departed", "ground", "diverged", "time_limit"
     message: str
     history: TimeHistory
-    figures: dict[str, float] = field(compare=False)
+    #: None where nothing was measured (not flown, a failed trim, too few samples)
+    figures: Figures | None = field(compare=False)
     trim: TrimResult | None = None
     #: the plan that was flown (None for a result not flown from one), so it can be exported
     plan: Plan | None = field(default=None, compare=False, repr=False)
@@ -143,6 +355,24 @@ class FlightResult:
     @property
     def ok(self) -> bool:
         return self.status == "ok"
+
+    def figures_of(self, kind: type[_F]) -> _F | None:
+        """The figures as ``kind``: the figures themselves, or a flight-test segment's part of that
+        kind, so a comparison reads a maneuver and a segment alike; None when there are none."""
+        f = self.figures
+        if isinstance(f, SegmentFigures):
+            f = f.part
+        return f if isinstance(f, kind) else None
+
+    @property
+    def cruise_figures(self) -> CruiseFigures | None:
+        """``figures_of(CruiseFigures)``, for the propulsion kinds, which come before this module
+        and so cannot name the class at run time."""
+        return self.figures_of(CruiseFigures)
+
+    def figures_json(self) -> dict[str, float]:
+        """The figures as ``results.json`` and the CLI's ``--json`` write them (empty for none)."""
+        return self.figures.to_json() if self.figures is not None else {}
 
 
 @dataclass(frozen=True)
@@ -227,7 +457,7 @@ class MissionResult:
             "comparisons": [c.to_json() for c in self.comparisons],
             "book": self.prediction.to_json(),
             "trims": [_trim_json(t) for t in self.trims],
-            "flights": {k: {"status": f.status, "message": f.message, "figures": f.figures}
+            "flights": {k: {"status": f.status, "message": f.message, "figures": f.figures_json()}
                         for k, f in self.flights.items()},
         }
 

@@ -74,7 +74,7 @@ def test_an_exported_maneuver_flies_uavflights_trajectory(exported, name):
 def test_a_loiter_that_is_the_cruise_is_not_exported_twice(tmp_path):
     ac = Aircraft.generate(load_spec(ROOT / "aircraft" / "sentinel.yaml"), tmp_path / "uavflight")
     glide = maneuvers.glide(ac, 1500.0, duration_s=5.0)
-    not_flown = FlightResult("loiter", "ok", "the cruise's figures", TimeHistory({}), {})
+    not_flown = FlightResult("loiter", "ok", "the cruise's figures", TimeHistory({}), None)
     written = export_flights({"glide": glide, "loiter": not_flown}, ac.spec, ac.root, tmp_path / "jsbsim")
     assert [e.script_xml.name for e in written] == ["glide.xml"]
     assert (tmp_path / "jsbsim" / "aircraft" / "sentinel" / "sentinel.xml").is_file()

@@ -171,7 +171,7 @@ def test_the_bundled_checks_pass_with_their_numbers(aerosonde):
     assert all(c.passed for c in aerosonde.checks), [c.message for c in aerosonde.checks if not c.passed]
     fuel = by_name["fuel_used_kg cruise"]
     assert fuel.reference is not None and fuel.margin == pytest.approx(1.0 - 100 * abs(fuel.error))
-    assert fuel.value == pytest.approx(aerosonde.flights["cruise"].figures["fuel_used_kg"])
+    assert fuel.value == pytest.approx(aerosonde.flights["cruise"].figures.fuel_used_kg)
     band = by_name["altitude_m retrim"]
     h = aerosonde.flights["retrim"].history["altitude_m"]
     assert band.margin == pytest.approx(min(np.min(h) - 399.0, 401.0 - np.max(h)))
@@ -233,11 +233,12 @@ checks:
     assert flown.ok and own.ok, (flown.message, own.message)
     # the same trim and the same entry inside JSBSim at the same step, sampled at the same times:
     # the same flight, so every figure agrees to rounding (measured: 2e-11)
-    assert flown.figures.keys() >= own.figures.keys()
-    for key, value in own.figures.items():
-        assert flown.figures[key] == pytest.approx(value, rel=1e-9), key
+    flown_json, own_json = flown.figures.to_json(), own.figures.to_json()
+    assert flown_json.keys() >= own_json.keys()
+    for key, value in own_json.items():
+        assert flown_json[key] == pytest.approx(value, rel=1e-9), key
     # the entry is the rule's: at most 1 kt/s anywhere, the throttle closed after its 10 s ramp
-    assert flown.figures["peak_deceleration_mps2"] <= 1.0 * KNOT
+    assert flown.figures.stall.peak_deceleration_mps2 <= 1.0 * KNOT
     h = flown.history
     assert h["throttle"][0] > 0.1 and np.all(h["throttle"][h["time_s"] - h["time_s"][0] > 10.05] < 1e-9)
 
@@ -268,7 +269,7 @@ checks:
     # the path down; towards the stale command it was already 4.7 m down after 5 s (measured)
     assert np.max(h) <= h[0] + 5.0
     assert h[np.searchsorted(t, 5.0)] > h[0] - 2.0
-    assert f.figures["deceleration_mps2"] <= 1.0 * KNOT
+    assert f.figures.stall.deceleration_mps2 <= 1.0 * KNOT
 
 
 @pytest.mark.parametrize("before", ["", "  - glide: {to_altitude_m: 700}\n", "  - cruise: {time_s: 10}\n"])

@@ -148,46 +148,46 @@ def test_climb_to_altitude_holds_speed_and_wings_level(sentinel):
     # the elevator holds airspeed within 1 %, the aileron/rudder loops hold wings level against torque
     assert np.max(np.abs(h["tas_mps"] / v - 1)) < 0.01
     assert np.max(np.abs(h["phi_rad"])) < math.radians(2.0)
-    assert r.figures["fuel_used_kg"] > 0
+    assert r.figures.fuel_used_kg > 0
 
 
 def test_stall_reaches_the_generated_cl_max(sentinel):
     r = stall(sentinel, 1000.0)
     assert r.ok, r.message
     # 1 %: the slow entry (about 1 kt/s) adds only pitch-rate and alpha-dot lift to the table's peak
-    assert r.figures["cl_max"] == pytest.approx(sentinel.aero.cl_max, rel=0.01)
-    vs = book.stall_speed(r.figures["weight_n"], r.figures["density_kgm3"], sentinel.spec.wing.area_m2,
+    assert r.figures.cl_max == pytest.approx(sentinel.aero.cl_max, rel=0.01)
+    vs = book.stall_speed(r.figures.weight_n, r.figures.density_kgm3, sentinel.spec.wing.area_m2,
                           sentinel.aero.cl_max)
-    assert r.figures["stall_speed_mps"] == pytest.approx(vs, rel=0.01)
+    assert r.figures.stall_speed_mps == pytest.approx(vs, rel=0.01)
 
 
 def test_stall_minimum_speed_is_the_certification_definition(sentinel):
     """The minimum speed (14 CFR 23.49/23.201) lies below the 1-g speed: the aircraft sinks as it
     stalls, so its load factor is below 1 and the speed below the 1-g value by sqrt(n)."""
     f = stall(sentinel, 1000.0).figures
-    one_g_eas = f["stall_speed_mps"] * math.sqrt(f["density_kgm3"] / 1.225)
-    assert f["minimum_eas_mps"] < one_g_eas
+    one_g_eas = f.stall_speed_mps * math.sqrt(f.density_kgm3 / 1.225)
+    assert f.minimum_eas_mps < one_g_eas
     # a slow idle entry sinks at a load factor of 0.9-1 as the wing stalls: within sqrt(0.9) = 0.95
-    assert f["minimum_eas_mps"] > 0.95 * one_g_eas
-    assert f["minimum_tas_mps"] == pytest.approx(f["minimum_eas_mps"] * math.sqrt(1.225 / f["density_at_minimum_kgm3"]),
+    assert f.minimum_eas_mps > 0.95 * one_g_eas
+    assert f.minimum_tas_mps == pytest.approx(f.minimum_eas_mps * math.sqrt(1.225 / f.density_at_minimum_kgm3),
                                                  rel=1e-3)  # 1e-3: RHO0 is 1.225 to 4 digits
     # the rate-controlled entry: at most the 1 kt/s the certification procedure allows, anywhere
-    assert 0.2 * KNOT < f["deceleration_mps2"] <= f["peak_deceleration_mps2"] <= 1.0 * KNOT
+    assert 0.2 * KNOT < f.deceleration_mps2 <= f.peak_deceleration_mps2 <= 1.0 * KNOT
 
 
 def test_glide_ratio_is_lift_over_drag_with_the_windmilling_propeller(sentinel):
     r = glide(sentinel, 1500.0, duration_s=90.0)
     assert r.ok, r.message
     f = r.figures
-    q = 0.5 * f["density_kgm3"] * f["tas_mps"] ** 2
+    q = 0.5 * f.density_kgm3 * f.tas_mps ** 2
     s = sentinel.spec.wing.area_m2
-    cl = f["lift_n"] / (q * s)
+    cl = f.lift_n / (q * s)
     cd_book = sentinel.spec.drag.cd0 + cl**2 / (math.pi * sentinel.spec.wing.aspect_ratio
                                                  * sentinel.spec.wing.oswald_efficiency)
-    expected = cl / (cd_book - f["thrust_n"] / (q * s))
-    assert f["thrust_n"] < 0  # a stopped engine's propeller windmills and drags
+    expected = cl / (cd_book - f.thrust_n / (q * s))
+    assert f.thrust_n < 0  # a stopped engine's propeller windmills and drags
     # 2 %: elevator trim drag and the path angle (L = W cos gamma) are outside the book's polar
-    assert f["glide_ratio"] == pytest.approx(expected, rel=0.02)
+    assert f.glide_ratio == pytest.approx(expected, rel=0.02)
 
 
 def test_cruise_at_constant_cl_follows_breguet(sentinel):
@@ -195,18 +195,18 @@ def test_cruise_at_constant_cl_follows_breguet(sentinel):
     assert r.ok, r.message
     assert r.message == "cruise: flew until 80% of the usable fuel remained"
     f = r.figures
-    assert f["fuel_used_kg"] == pytest.approx(0.2 * sentinel.spec.mass.fuel_kg, rel=1e-3)
+    assert f.fuel_used_kg == pytest.approx(0.2 * sentinel.spec.mass.fuel_kg, rel=1e-3)
     # brake SFC as flown is the spec's c within 3 % (the generator realises it, issue 3)
     c_spec = sentinel.spec.propulsion.sfc_kg_per_kwh * KILOGRAM_PER_KILOWATT_HOUR * G0
-    assert f["sfc_per_m"] == pytest.approx(c_spec, rel=0.03)
-    r_book = book.breguet_range_propeller(f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"],
-                                          f["weight_start_n"], f["weight_end_n"])
+    assert f.sfc_per_m == pytest.approx(c_spec, rel=0.03)
+    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag,
+                                          f.weight_start_n, f.weight_end_n)
     # 1 %: Breguet with the as-flown averages of eta, c and L/D (-0.53 % measured at 8.7 h)
-    assert f["range_m"] == pytest.approx(r_book, rel=0.01)
-    assert f["altitude_max_dev_m"] < 5.0
+    assert f.range_m == pytest.approx(r_book, rel=0.01)
+    assert f.altitude_max_dev_m < 5.0
     # constant C_L: the airspeed falls with the square root of the weight
-    assert f["tas_end_mps"] / f["tas_start_mps"] == pytest.approx(
-        math.sqrt(f["weight_end_n"] / f["weight_start_n"]), rel=0.005)
+    assert f.tas_end_mps / f.tas_start_mps == pytest.approx(
+        math.sqrt(f.weight_end_n / f.weight_start_n), rel=0.005)
 
 
 def test_electric_cruise_battery_energy_is_the_integral_of_drawn_power(electric):
@@ -214,13 +214,13 @@ def test_electric_cruise_battery_energy_is_the_integral_of_drawn_power(electric)
     assert r.ok, r.message
     f = r.figures
     usable = electric.spec.propulsion.battery.usable_energy_j
-    assert f["energy_used_j"] == pytest.approx(0.3 * usable, rel=1e-3)
+    assert f.energy_used_j == pytest.approx(0.3 * usable, rel=1e-3)
     # 0.5 %: the battery system integrates the same drawn power the recorder samples every 10 s
-    assert f["energy_used_j"] == pytest.approx(f["battery_energy_j"], rel=0.005)
+    assert f.energy_used_j == pytest.approx(f.battery_energy_j, rel=0.005)
     eta_m = electric.spec.propulsion.motor_efficiency
-    e_book = book.endurance_electric(f["energy_used_j"], eta_m, f["propeller_efficiency"], f["mean_drag_power_w"])
+    e_book = book.endurance_electric(f.energy_used_j, eta_m, f.propeller_efficiency, f.mean_drag_power_w)
     # 1 %: weight constant; only the averaging of eta and D V over the leg remains
-    assert f["endurance_s"] == pytest.approx(e_book, rel=0.01)
+    assert f.endurance_s == pytest.approx(e_book, rel=0.01)
 
 
 def test_departure_is_detected_and_reported(sentinel):
@@ -248,10 +248,10 @@ def test_cruise_at_constant_airspeed_holds_it(sentinel):
     # the throttle loop holds the commanded airspeed within 0.5 % while the weight falls
     assert np.max(np.abs(h["tas_mps"] / v - 1)) < 0.005
     f = r.figures
-    r_book = book.breguet_range_propeller(f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"],
-                                          f["weight_start_n"], f["weight_end_n"])
+    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag,
+                                          f.weight_start_n, f.weight_end_n)
     # 1 %: eq. 4.12 with the as-flown averages; at constant V the L/D drifts, averaged over d(ln W)
-    assert f["range_m"] == pytest.approx(r_book, rel=0.01)
+    assert f.range_m == pytest.approx(r_book, rel=0.01)
 
 
 def test_best_glide_search_finds_the_top_of_the_glide_ratio_curve(sentinel):
@@ -259,8 +259,8 @@ def test_best_glide_search_finds_the_top_of_the_glide_ratio_curve(sentinel):
 
     g = best_glide(sentinel, 1500.0, duration_s=80.0)
     assert g.status == "ok", g.message
-    ratios = [x.figures["glide_ratio"] for x in g.glides if x.ok]
+    ratios = [x.figures.glide_ratio for x in g.glides if x.ok]
     # the parabola's top is at least the best glide flown, and not above it by more than the curvature allows
     assert max(ratios) <= g.best_glide_ratio <= 1.01 * max(ratios)
-    speeds = [x.figures["tas_mps"] for x in g.glides if x.ok]
+    speeds = [x.figures.tas_mps for x in g.glides if x.ok]
     assert min(speeds) <= g.best_glide_tas_mps <= max(speeds)

@@ -18,6 +18,6 @@ def test_cruise_step_does_not_change_range_or_endurance(name, tmp_path):
     fine = cruise(ac, 1000.0, reserve_fraction=reserve, dt_s=1.0 / 120.0)
     coarse = cruise(ac, 1000.0, reserve_fraction=reserve, dt_s=CRUISE_DT_S)
     assert fine.ok and coarse.ok, (fine.message, coarse.message)
-    for key in ("range_m", "endurance_s"):
-        # 0.1 %: the bound issue 7 sets; the legs end within one step of the same fuel or energy
-        assert coarse.figures[key] == pytest.approx(fine.figures[key], rel=1e-3), key
+    # 0.1 %: the bound issue 7 sets; the legs end within one step of the same fuel or energy
+    assert coarse.figures.range_m == pytest.approx(fine.figures.range_m, rel=1e-3)
+    assert coarse.figures.endurance_s == pytest.approx(fine.figures.endurance_s, rel=1e-3)

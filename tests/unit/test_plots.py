@@ -25,9 +25,12 @@ from uavflight.figures import ceilings_from_rates
 from uavflight.predict import BookAircraft, book_aircraft_from_spec, predict
 from uavflight.results import (
     ClimbCurve,
+    ClimbFigures,
     ClimbPoint,
     Comparison,
+    CruiseFigures,
     FlightResult,
+    GlideFigures,
     LevelSpeed,
     MissionResult,
     TimeHistory,
@@ -132,21 +135,28 @@ def synthetic_flights(spec: AircraftSpec, electric: bool = False) -> dict[str, F
     climb = FlightResult("climb", "ok", "climb: ok", history(121, 240.0, altitude_m=lambda t: 1000.0 * t / 240.0,
                                                              tas_mps=30.0, alpha_rad=6 * DEGREE, throttle=1.0,
                                                              distance_m=lambda t: 30.0 * t, **energy),
-                         {"time_to_climb_s": 240.0, "fuel_used_kg": 0.5})
+                         ClimbFigures(time_to_climb_s=240.0, from_altitude_m=0.0, to_altitude_m=1000.0,
+                                      tas_mps=30.0, fuel_used_kg=0.5))
     cruise = FlightResult("cruise", "ok", "cruise: flew until the usable fuel was gone",
                           history(400, 36000.0, altitude_m=1000.0, tas_mps=lambda t: 40.0 - 4.0 * t / t[-1],
                                   alpha_rad=3 * DEGREE, throttle=0.45, distance_m=lambda t: cruise_range * t / t[-1],
                                   **cruise_energy),
-                          {"range_m": cruise_range, "endurance_s": 36000.0, "propeller_efficiency": eta,
-                           "sfc_per_m": c, "lift_to_drag": ld, "weight_start_n": w0, "weight_end_n": w1,
-                           "fuel_used_kg": fuel0, "glide_ratio_dummy": math.inf, "nan_figure": math.nan})
+                          CruiseFigures(range_m=cruise_range, ground_distance_m=cruise_range, endurance_s=36000.0,
+                                        propeller_efficiency=eta, mean_shaft_power_w=600.0, shaft_energy_j=2.16e7,
+                                        weight_start_n=w0, weight_end_n=w1, altitude_mean_m=1000.0,
+                                        altitude_max_dev_m=0.5, tas_start_mps=40.0, tas_end_mps=36.0,
+                                        # an infinite and a NaN figure: results.json writes them as null
+                                        tas_mean_mps=math.inf, density_kgm3=1.1117, cl_mean=0.6,
+                                        advance_ratio_mean=math.nan, fuel_used_kg=fuel0, sfc_per_m=c,
+                                        lift_to_drag=ld))
     glide = FlightResult("glide", "ok", "glide: 120 s power off at 35.00 m/s",
                          history(241, 120.0, altitude_m=lambda t: 1500.0 - 2.8 * t, tas_mps=35.0,
                                  alpha_rad=3.5 * DEGREE, throttle=0.0, distance_m=lambda t: 35.0 * t,
                                  **({"battery_state_of_charge": 0.5} if electric else {"fuel_kg": fuel0})),
-                         {"glide_ratio": 12.4, "sink_rate_mps": 2.8})
+                         GlideFigures(glide_ratio=12.4, sink_rate_mps=2.8, tas_mps=35.0, altitude_mean_m=1300.0,
+                                      density_kgm3=1.0, lift_n=200.0, drag_n=16.0, thrust_n=-0.5, weight_n=200.0))
     stall = FlightResult("stall", "trim_failed", "trim failed at 20.0 m/s: beyond stall <C_L> & more",
-                         TimeHistory({}), {})
+                         TimeHistory({}), None)
     return {"climb": climb, "cruise": cruise, "glide": glide, "stall": stall}
 
 
@@ -418,7 +428,7 @@ def test_mission_histories_one_column_and_absent_channels():
 
 
 def test_mission_histories_without_any_history():
-    fig = plots.mission_histories({"stall": FlightResult("stall", "trim_failed", "no", TimeHistory({}), {})})
+    fig = plots.mission_histories({"stall": FlightResult("stall", "trim_failed", "no", TimeHistory({}), None)})
     assert "no segment recorded a history" in [t.get_text() for t in fig.axes[0].texts]
 
 

@@ -91,10 +91,11 @@ def test_cruise_figures_take_their_energy_part_from_the_kind(name):
     h = _cruise_history(ac.spec)
     f = cruise_figures(ac, h)
     t = h["time_s"] - h["time_s"][0]
-    own = ac.propulsion_kind.cruise_energy_figures(h, t, f["shaft_energy_j"],
+    own = ac.propulsion_kind.cruise_energy_figures(h, t, f.shaft_energy_j,
                                                    h["lift_n"] / np.maximum(h["drag_n"], 1e-9))
-    assert {k: f[k] for k in own} == own
-    assert list(f)[-len(own):] == list(own)  # after the common figures, as before
+    doc = f.to_json()
+    assert {k: doc[k] for k in own} == own
+    assert list(doc)[-len(own):] == list(own)  # after the common figures, as before
 
 
 @pytest.mark.parametrize(("name", "rows"), [("sentinel", ["range", "fuel burned", "endurance"]),

@@ -106,8 +106,8 @@ def test_results_json_round_trips_without_nan_tokens(mission, written):
     failed = doc["comparisons"][-1]  # the run that did not complete: NaN simulated
     assert failed["simulated"] is None and failed["passed"] is False
     figures = doc["flights"]["cruise"]["figures"]
-    assert figures["glide_ratio_dummy"] is None and figures["nan_figure"] is None  # inf, NaN
-    assert figures["range_m"] == pytest.approx(mission.flights["cruise"].figures["range_m"])
+    assert figures["tas_mean_mps"] is None and figures["advance_ratio_mean"] is None  # inf, NaN
+    assert figures["range_m"] == pytest.approx(mission.flights["cruise"].figures.range_m)
 
 
 def test_jsonable_numpy_paths_and_refusal():
@@ -143,10 +143,10 @@ def test_csv_one_file_per_recorded_segment_with_units(mission, written):
 
 
 def test_csv_refuses_unsafe_segment_names_and_ragged_histories(tmp_path):
-    ok = FlightResult("glide", "ok", "", TimeHistory({"time_s": np.arange(3.0), "altitude_m": np.ones(3)}), {})
+    ok = FlightResult("glide", "ok", "", TimeHistory({"time_s": np.arange(3.0), "altitude_m": np.ones(3)}), None)
     with pytest.raises(ValueError, match="cannot name a file"):
         report.write_histories_csv({"../evil": ok}, tmp_path)
-    ragged = FlightResult("glide", "ok", "", TimeHistory({"time_s": np.arange(3.0), "altitude_m": np.ones(2)}), {})
+    ragged = FlightResult("glide", "ok", "", TimeHistory({"time_s": np.arange(3.0), "altitude_m": np.ones(2)}), None)
     with pytest.raises(ValueError, match="differ in length"):
         report.write_histories_csv({"glide": ragged}, tmp_path)
     assert list(tmp_path.iterdir()) == []
@@ -175,7 +175,7 @@ def test_electric_mission_has_no_range_chart_and_says_why(tmp_path):
 
 
 def test_failed_cruise_range_chart_uses_spec_constants(mission):
-    cruise = FlightResult("cruise", "departed", "cruise: departed", TimeHistory({}), {})
+    cruise = FlightResult("cruise", "departed", "cruise: departed", TimeHistory({}), None)
     m = dataclasses.replace(mission, flights={**mission.flights, "cruise": cruise})
     plan = {p.name: p for p in report.figure_plan(m)}
     assert "did not complete" in plan["range_chart"].caption

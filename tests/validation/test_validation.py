@@ -280,7 +280,7 @@ def test_a_stall_entered_faster_than_the_rule_is_a_condition_not_reached(c172_da
     """14 CFR 23.201 allows at most 1 kt/s: a stall whose entry peaks above it is not the
     handbook's condition, whatever its speed (the stall run is replaced by hand-set figures)."""
     from uavflight.model import Aircraft
-    from uavflight.results import FlightResult, TimeHistory
+    from uavflight.results import FlightResult, StallFigures, TimeHistory
     from uavflight.validate.flights import Flights
     from uavflight.validate.stall import stall_speed
 
@@ -297,12 +297,15 @@ def test_a_stall_entered_faster_than_the_rule_is_a_condition_not_reached(c172_da
     ac = Aircraft.generate(load_spec(AIRCRAFT_DIR / "c172.yaml"), tmp_path)
     fig = _fig(c172_data, "stall_speed[9]")
     cond = flight_condition(fig, c172_data)
+    # the figures the stall handler reads; the rest of the set (not read) is NaN
     figures = {"stall_speed_mps": 27.2, "minimum_tas_mps": 26.7, "density_kgm3": 1.225,
                "density_at_minimum_kgm3": 1.225, "cl_max": 1.455, "weight_n": 10675.7,
-               "load_factor_at_cl_max": 0.96, "deceleration_mps2": 0.7 * u.KNOT}
+               "load_factor_at_cl_max": 0.96, "deceleration_mps2": 0.7 * u.KNOT,
+               "alpha_at_cl_max_rad": math.nan, "tas_at_cl_max_mps": math.nan, "minimum_eas_mps": math.nan}
     for peak_kt, status in ((0.99, "ok"), (1.2, "condition_not_reached")):
         flights = HandSetStall(FlightResult(
-            "stall", "ok", "stall", TimeHistory({}), {**figures, "peak_deceleration_mps2": peak_kt * u.KNOT}))
+            "stall", "ok", "stall", TimeHistory({}),
+            StallFigures(**figures, peak_deceleration_mps2=peak_kt * u.KNOT)))
         got = stall_speed(flights, fig, cond)
         assert got.status == status, got.note
         # the minimum speed as EAS: 1.225 against the ISA's p0 / (R T0) = 1.225000018 costs 7e-9

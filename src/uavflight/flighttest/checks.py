@@ -125,7 +125,9 @@ class _Evaluator:
             if comparison is not None:
                 return self._judge_comparison(check, q, comparison)
             # a figure of the flown segment itself (fuel used, the stall's minimum speed, ...)
-            return self._judge(check, q, flight.figures.get(q.name, math.nan), flight.message)
+            # the script names it in text, so it is looked up by name (NaN: not measured)
+            value = flight.figures.value(q.name) if flight.figures is not None else None
+            return self._judge(check, q, value if value is not None else math.nan, flight.message)
         return self._judge_comparison(check, q, self._point_comparison(check, q))
 
     def _trim(self, check: Check, q: Quantity) -> CheckResult:

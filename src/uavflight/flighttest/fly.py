@@ -4,7 +4,7 @@ its history."""
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from dataclasses import replace
 
 import numpy as np
 
@@ -14,7 +14,7 @@ from ..executor import fly_plan as fly
 from ..figures import cruise_figures, glide_figures, stall_figures
 from ..model import Aircraft
 from ..propulsion import kind_of
-from ..results import FlightResult, TimeHistory, TrimResult
+from ..results import ClimbFigures, FlightResult, SegmentFigures, TimeHistory, TrimResult
 from .language import (
     ClimbSegment,
     CruiseSegment,
@@ -31,7 +31,7 @@ def _result(ac: Aircraft, seg: Segment, flown: FlownProgram, first: TrimResult) 
     seg_trim = first if flown.program.index == 0 and isinstance(seg, TrimSegment) else flown.trim
     status, message, history = flown.status, flown.message, flown.history
     if status in ("not_flown", "trim_failed"):
-        return FlightResult(seg.kind, status, f"{seg.name}: {message}", TimeHistory({}), {}, seg_trim)
+        return FlightResult(seg.kind, status, f"{seg.name}: {message}", TimeHistory({}), None, seg_trim)
     if status == "ok" and isinstance(seg, CruiseSegment) and seg.reserve_fraction is not None \
             and np.ptp(history["time_s"]) == 0.0:
         status, message = "reserve_at_start", (
@@ -55,46 +55,55 @@ def fly_plan(plan: FlightPlan, ac: Aircraft) -> tuple[TrimResult, dict[str, Flig
     return run.initial_trim, flights
 
 
-def _ok_message(seg: Segment, f: Mapping[str, float], how: str) -> str:
-    t = f.get("duration_s", math.nan)
+def _ok_message(seg: Segment, f: SegmentFigures | None, how: str) -> str:
+    # a figure not measured (too few samples) reads NaN, as the message always has
+    nan = math.nan
+    t = f.duration_s if f is not None else nan
     if isinstance(seg, ClimbSegment):
         return f"reached {seg.to_altitude_m:g} m in {t:.1f} s"
     if isinstance(seg, CruiseSegment):
-        return f"{how}: {f.get('ground_distance_m', math.nan) / 1000:.2f} km in {t:.1f} s"
+        return f"{how}: {(f.ground_distance_m if f is not None else nan) / 1000:.2f} km in {t:.1f} s"
     if isinstance(seg, GlideSegment):
-        return f"glided to {seg.to_altitude_m:g} m in {t:.1f} s, glide ratio {f.get('glide_ratio', math.nan):.3f}"
+        g = f.glide if f is not None else None
+        return f"glided to {seg.to_altitude_m:g} m in {t:.1f} s, glide ratio {g.glide_ratio if g else nan:.3f}"
     if isinstance(seg, StallSegment):
-        return (f"{how}: C_Lmax {f.get('cl_max', math.nan):.4f} at alpha "
-                f"{math.degrees(f.get('alpha_at_cl_max_rad', math.nan)):.2f} deg; minimum "
-                f"{f.get('minimum_eas_mps', math.nan):.2f} m/s EAS, entered at "
-                f"{f.get('deceleration_mps2', math.nan) / u.KNOT:.2f} kt/s")
+        s = f.stall if f is not None else None
+        return (f"{how}: C_Lmax {s.cl_max if s else nan:.4f} at alpha "
+                f"{math.degrees(s.alpha_at_cl_max_rad if s else nan):.2f} deg; minimum "
+                f"{s.minimum_eas_mps if s else nan:.2f} m/s EAS, entered at "
+                f"{(s.deceleration_mps2 if s else nan) / u.KNOT:.2f} kt/s")
     if isinstance(seg, ElevatorDoublet):
         return f"doublet +-{abs(seg.amplitude_deg):g} deg over {seg.duration_s:g} s, then {seg.hold_s:g} s free"
     return f"{how} ({t:.1f} s)"
 
 
-def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> dict[str, float]:
+def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> SegmentFigures | None:
     """A flown segment's figures from its history [SI]: duration, altitude and speed at both ends,
     fuel or energy used, and the kind's own (climb time; cruise's :func:`~uavflight.maneuvers.
-    cruise_figures`; glide ratio and sink rate over the second half; C_Lmax and stall speed)."""
+    cruise_figures`; glide ratio and sink rate over the second half; C_Lmax and stall speed); None
+    for fewer than two samples."""
     if len(h) < 2:
-        return {}
+        return None
     t = h["time_s"]
-    f: dict[str, float] = {
-        "duration_s": float(t[-1] - t[0]),
-        "altitude_start_m": float(h["altitude_m"][0]), "altitude_end_m": float(h["altitude_m"][-1]),
-        "tas_start_mps": float(h["tas_mps"][0]), "tas_end_mps": float(h["tas_mps"][-1]),
-        "ground_distance_m": float(h["distance_m"][-1] - h["distance_m"][0]),
-    }
-    f.update(kind_of(ac.spec).energy_figures(h))
+    energy = kind_of(ac.spec).energy_figures(h)
+    common = SegmentFigures(
+        duration_s=float(t[-1] - t[0]),
+        altitude_start_m=float(h["altitude_m"][0]), altitude_end_m=float(h["altitude_m"][-1]),
+        tas_start_mps=float(h["tas_mps"][0]), tas_end_mps=float(h["tas_mps"][-1]),
+        ground_distance_m=float(h["distance_m"][-1] - h["distance_m"][0]),
+        **energy,
+    )
     if isinstance(seg, ClimbSegment):
-        f.update(time_to_climb_s=f["duration_s"], from_altitude_m=f["altitude_start_m"],
-                 to_altitude_m=min(seg.to_altitude_m, f["altitude_end_m"]),
-                 tas_mps=seg.tas_mps if seg.tas_mps is not None else float(np.mean(h["tas_mps"])))
-    elif isinstance(seg, CruiseSegment) and len(h) > 2:
-        f.update(cruise_figures(ac, h))
-    elif isinstance(seg, GlideSegment):
-        f.update(glide_figures(h, ratio_not_gliding=math.inf))  # as maneuvers.glide: the second half
-    elif isinstance(seg, StallSegment):
-        f.update(stall_figures(ac, h))  # as maneuvers.stall, which flies the same entry
-    return f
+        # the whole segment is the climb: its energy is the segment's
+        return replace(common, climb=ClimbFigures(
+            time_to_climb_s=common.duration_s, from_altitude_m=common.altitude_start_m,
+            to_altitude_m=min(seg.to_altitude_m, common.altitude_end_m),
+            tas_mps=seg.tas_mps if seg.tas_mps is not None else float(np.mean(h["tas_mps"])), **energy))
+    if isinstance(seg, CruiseSegment) and len(h) > 2:
+        return replace(common, cruise=cruise_figures(ac, h))
+    if isinstance(seg, GlideSegment):
+        # as maneuvers.glide: the second half
+        return replace(common, glide=glide_figures(h, ratio_not_gliding=math.inf))
+    if isinstance(seg, StallSegment):
+        return replace(common, stall=stall_figures(ac, h))  # as maneuvers.stall, which flies the same entry
+    return common

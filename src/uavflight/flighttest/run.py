@@ -51,7 +51,7 @@ class ScriptRun:
             "passed": self.passed,
             "wall_s": self.wall_s,
             "initial_trim": {"status": self.initial_trim.status, "message": self.initial_trim.message},
-            "segments": {k: {"kind": f.maneuver, "status": f.status, "message": f.message, "figures": f.figures}
+            "segments": {k: {"kind": f.maneuver, "status": f.status, "message": f.message, "figures": f.figures_json()}
                          for k, f in self.flights.items()},
             "checks": [c.to_json() for c in self.checks],
             "plan_notes": list(self.plan_notes),

@@ -32,7 +32,7 @@ endurance E eta_m eta / P_R and range at (L/D)max with the weight constant).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar
 
@@ -46,7 +46,7 @@ from .protocol import THROTTLE_CMD, BookRangeEndurance, CruiseRow, EndCondition,
 
 if TYPE_CHECKING:
     from ..predict import BookAircraft, BookPrediction
-    from ..results import FlightResult, TimeHistory
+    from ..results import CruiseFigures, FlightResult, TimeHistory
     from ..spec import AircraftSpec
 
 # --- the generated battery's properties the flight sets and reads ---------------------------
@@ -272,35 +272,37 @@ class Electric:
 
     # ------------------------------------------------------------------ comparison
 
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: Mapping[str, float],
+    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
                            spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]:
         """Endurance and range of a cruise leg on the energy it drew, with the spec's eta and the
         book's polar, and with the eta and drag power flown; the battery's own count against the
         integral of the drawn power."""
         f = figures
+        # an electric cruise's figures always carry its energy (cruise_energy_figures gives them)
+        assert f.energy_used_j is not None and f.battery_energy_j is not None and f.mean_drag_power_w is not None
         energy = book_ac.propulsion.usable_energy_j
         eta_m = book_ac.propulsion.motor_efficiency
-        eta = f["propeller_efficiency"]
-        p_r = f["mean_drag_power_w"]
-        cl = f["cl_mean"]
-        rho = f["density_kgm3"]
-        w = f["weight_start_n"]
+        eta = f.propeller_efficiency
+        p_r = f.mean_drag_power_w
+        cl = f.cl_mean
+        rho = f.density_kgm3
+        w = f.weight_start_n
         s = book_ac.wing_area_m2
         v = float(book.stall_speed(w, rho, s, cl))  # eq. 3.5 at the C_L flown
         cd_spec = book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency)
         p_r_spec = 0.5 * rho * v**3 * s * cd_spec
-        used = f["energy_used_j"]
+        used = f.energy_used_j
         e_spec = book.endurance_electric(used, eta_m, book_ac.propeller_efficiency, p_r_spec)
         e_af = book.endurance_electric(used, eta_m, eta, p_r)
         note = (f"as flown eta = {eta:.4f}, P_R = D V = {p_r:.2f} W (book polar {p_r_spec:.2f} W), "
                 f"motor efficiency {eta_m:.3f}; energy drawn {used / 3600:.2f} Wh of {energy / 3600:.2f} Wh usable")
         return (
-            CruiseRow("endurance", "s", f["endurance_s"], float(e_spec), float(e_af), TOL_ELECTRIC_ENDURANCE,
+            CruiseRow("endurance", "s", f.endurance_s, float(e_spec), float(e_af), TOL_ELECTRIC_ENDURANCE,
                       note + spec_note, spec_tolerance),
-            CruiseRow("range", "m", f["range_m"], float(e_spec * v), float(e_af * v), TOL_ELECTRIC_ENDURANCE,
+            CruiseRow("range", "m", f.range_m, float(e_spec * v), float(e_af * v), TOL_ELECTRIC_ENDURANCE,
                       f"R = E V with V = sqrt(2 W / (rho S C_L)) = {v:.3f} m/s at the C_L and density flown (weight "
                       f"constant)" + spec_note, spec_tolerance),
-            CruiseRow("battery energy used", "J", used, energy, f["battery_energy_j"], TOL_BATTERY_ENERGY,
+            CruiseRow("battery energy used", "J", used, energy, f.battery_energy_j, TOL_BATTERY_ENERGY,
                       "the battery system's integral against the integral of drawn power (shaft power / motor "
                       "efficiency); the spec column is the usable energy the leg was flown to"),
         )

@@ -36,7 +36,7 @@ W. T. Gagg and L. J. Ferrar, NACA TN 483 (1934), the power lapse.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -75,7 +75,7 @@ from .protocol import (
 
 if TYPE_CHECKING:
     from ..predict import BookAircraft, BookPrediction
-    from ..results import FlightResult, TimeHistory
+    from ..results import CruiseFigures, FlightResult, TimeHistory
     from ..spec import AircraftSpec
 
 # --- piston engine (FGPiston parameter choices) ---------------------------------------------
@@ -477,15 +477,17 @@ class Piston:
 
     # ------------------------------------------------------------------ comparison
 
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: Mapping[str, float],
+    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
                            spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]:
         """Range, fuel for the distance and endurance of a cruise leg: the Breguet forms with the
         spec's eta and c, and with the eta, c, L/D and weights flown."""
         f = figures
+        # a piston cruise's figures always carry its fuel and c (cruise_energy_figures gives them)
+        assert f.sfc_per_m is not None and f.fuel_used_kg is not None
         c_spec = book_ac.propulsion.sfc_per_m
-        w0, w1 = f["weight_start_n"], f["weight_end_n"]
-        eta, c, ld = f["propeller_efficiency"], f["sfc_per_m"], f["lift_to_drag"]
-        cl = f["cl_mean"]
+        w0, w1 = f.weight_start_n, f.weight_end_n
+        eta, c, ld = f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag
+        cl = f.cl_mean
         cd_spec = book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency)
         ld_spec = cl / cd_spec
         r_spec = book.breguet_range_propeller(book_ac.propeller_efficiency, c_spec, ld_spec, w0, w1)
@@ -494,20 +496,20 @@ class Piston:
                 f"(book polar {ld_spec:.3f}); W {w0:.1f} -> {w1:.1f} N. The as-flown Breguet uses averages "
                 f"of quantities that drift as the weight falls")
         # fuel for the distance flown, eq. 4.12 solved for W_final
-        w1_af = w0 * math.exp(-f["range_m"] * c / (eta * ld))
-        w1_spec = w0 * math.exp(-f["range_m"] * c_spec / (book_ac.propeller_efficiency * ld_spec))
+        w1_af = w0 * math.exp(-f.range_m * c / (eta * ld))
+        w1_spec = w0 * math.exp(-f.range_m * c_spec / (book_ac.propeller_efficiency * ld_spec))
         g = G0  # JSBSim's inertia/weight-lbs is m g0
-        rho = f["density_kgm3"]
+        rho = f.density_kgm3
         s = book_ac.wing_area_m2
         cd_af = cl / ld
         e_spec = book.endurance_propeller(book_ac.propeller_efficiency, c_spec, cl, cd_spec, rho, s, w0, w1)
         e_af = book.endurance_propeller(eta, c, cl, cd_af, rho, s, w0, w1)
         return (
-            CruiseRow("range", "m", f["range_m"], float(r_spec), float(r_af), TOL_RANGE, note + spec_note,
+            CruiseRow("range", "m", f.range_m, float(r_spec), float(r_af), TOL_RANGE, note + spec_note,
                       spec_tolerance),
-            CruiseRow("fuel burned", "kg", f["fuel_used_kg"], (w0 - w1_spec) / g, (w0 - w1_af) / g, TOL_FUEL,
+            CruiseRow("fuel burned", "kg", f.fuel_used_kg, (w0 - w1_spec) / g, (w0 - w1_af) / g, TOL_FUEL,
                       "fuel eq. 4.12 needs to fly the simulated distance" + spec_note, spec_tolerance),
-            CruiseRow("endurance", "s", f["endurance_s"], float(e_spec), float(e_af), TOL_ENDURANCE,
+            CruiseRow("endurance", "s", f.endurance_s, float(e_spec), float(e_af), TOL_ENDURANCE,
                       "constant altitude and C_L: the speed falls as sqrt(W) while fuel burns" + spec_note,
                       spec_tolerance),
         )
@@ -523,14 +525,15 @@ class Piston:
                     prediction: BookPrediction) -> RangeChart:
         """Breguet range against W_final/W_takeoff with the eta, c and L/D flown in the cruise, or
         with the spec's when the cruise gave none."""
-        f = cruise.figures if cruise is not None else {}
-        keys = ("propeller_efficiency", "sfc_per_m", "lift_to_drag", "range_m", "weight_start_n", "weight_end_n")
-        if cruise is not None and cruise.ok and all(k in f for k in keys) and _fine(*(f[k] for k in keys)):
+        f = cruise.cruise_figures if cruise is not None else None
+        if cruise is not None and cruise.ok and f is not None and f.sfc_per_m is not None \
+                and _fine(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag, f.range_m, f.weight_start_n,
+                          f.weight_end_n):
             return RangeChart("Breguet range against W_final/W_takeoff (book fig. 4.4, eq. 4.12) with the eta, c "
                               "and L/D flown in the cruise, the book's L/D 5-20 beside the aircraft's own; the star "
                               "is the simulated range.",
-                              (f["lift_to_drag"], f["propeller_efficiency"], f["sfc_per_m"], f["range_m"],
-                               f["weight_end_n"] / f["weight_start_n"]))
+                              (f.lift_to_drag, f.propeller_efficiency, f.sfc_per_m, f.range_m,
+                               f.weight_end_n / f.weight_start_n))
         why = "the cruise did not complete" if cruise is None or not cruise.ok else "cruise figures missing"
         return RangeChart(f"Breguet range against W_final/W_takeoff (book fig. 4.4, eq. 4.12) with the spec's eta, "
                           f"c and the book (L/D)max; {why}, so no simulated point.",

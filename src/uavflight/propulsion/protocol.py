@@ -21,7 +21,7 @@ them (a unit test holds them equal), the kind's own ``systems/*`` properties, an
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
@@ -29,7 +29,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from ..predict import BookAircraft, BookPrediction
-    from ..results import FlightResult, TimeHistory
+    from ..results import CruiseFigures, FlightResult, TimeHistory
     from ..spec import AircraftSpec
 
 # --- JSBSim's generic engine properties the kinds set and test (as uavflight.properties names them)
@@ -172,7 +172,7 @@ class PropulsionKind(Protocol):
 
     def book_propulsion(self, spec: AircraftSpec) -> BookPropulsion: ...
 
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: Mapping[str, float],
+    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
                            spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]: ...
 
     def spec_rows(self, spec: AircraftSpec, num: Callable[[float], str]) -> list[tuple[str, str]]: ...

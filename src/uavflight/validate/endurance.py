@@ -14,7 +14,7 @@ from types import MappingProxyType
 
 from .. import book
 from .. import units as u
-from ..results import FlightResult
+from ..results import CruiseFigures
 from .conditions import FlightCondition
 from .data import PublishedFigure
 from .flights import Flights, Handler, Outcome
@@ -22,12 +22,12 @@ from .flights import Flights, Handler, Outcome
 
 def endurance(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outcome:
     """The cruise's time until its fuel has burned [s]."""
-    r, how = _cruise_leg_checked(fl, cond)
-    if r is None:
+    f, how = _cruise_leg_checked(fl, cond)
+    if f is None:
         return Outcome(math.nan, None, "run_failed", how)
-    f = r.figures
-    book_e, _ = _book_cruise(fl, r, cond)
-    flow_flown = f["fuel_used_kg"] / f["endurance_s"]
+    book_e, _ = _book_cruise(fl, f, cond)
+    assert f.fuel_used_kg is not None  # published endurance is of fuel-burning aircraft: a piston's cruise
+    flow_flown = f.fuel_used_kg / f.endurance_s
     flow_needed = fl.burn_kg(cond) / fig.value
     c = fl.spec.propulsion.sfc_kg_per_kwh * u.KILOGRAM_PER_KILOWATT_HOUR
     power_needed = flow_needed / c
@@ -35,42 +35,42 @@ def endurance(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outco
                   f"{flow_needed * u.HOUR * 1000:.0f} g/h, {flow_needed / flow_flown:.2f} x the flown "
                   f"{flow_flown * u.HOUR * 1000:.0f} g/h: at the spec's c a mean shaft power of "
                   f"{power_needed:.0f} W, or at the flown power a c of "
-                  f"{flow_needed / f['mean_shaft_power_w'] / u.KILOGRAM_PER_KILOWATT_HOUR:.2f} kg/kWh"]
+                  f"{flow_needed / f.mean_shaft_power_w / u.KILOGRAM_PER_KILOWATT_HOUR:.2f} kg/kWh"]
     v_needed = fl.speed_for_shaft_power(cond, power_needed)
     if v_needed is not None:
         parts.append(f"the generated aircraft draws {power_needed:.0f} W in level flight at about "
-                     f"{v_needed:.1f} m/s TAS (take-off weight), {v_needed / f['tas_mean_mps']:.2f} x the "
+                     f"{v_needed:.1f} m/s TAS (take-off weight), {v_needed / f.tas_mean_mps:.2f} x the "
                      f"mean airspeed flown")
     gs = [x for x in fl.data.figures if x.quantity == "mean_ground_speed"]
     if gs:
         parts.append(f"the flight's published mean ground speed was {gs[0].value:.1f} m/s against "
-                     f"{f['tas_mean_mps']:.1f} m/s mean airspeed here")
+                     f"{f.tas_mean_mps:.1f} m/s mean airspeed here")
     parts.append("likely causes, in order: the speed schedule (unpublished; the book's schedule flown here is "
                  "the slowest, most economical one) and the spec's estimated c (no Aerosonde brake SFC was "
                  "found)" + ("" if cond.fuel_burned_kg is not None else
                              ", and whether the published fuel was the load or the burn")
                  + "; block time also includes the climb and descent")
-    return Outcome(f["endurance_s"], book_e, "ok", "; ".join(parts) + ".")
+    return Outcome(f.endurance_s, book_e, "ok", "; ".join(parts) + ".")
 
 
 def still_air_range(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outcome:
     """The cruise's still-air distance (the figure's quantity ``range``) [m]."""
-    r, how = _cruise_leg_checked(fl, cond)
-    if r is None:
+    f, how = _cruise_leg_checked(fl, cond)
+    if f is None:
         return Outcome(math.nan, None, "run_failed", how)
-    _, book_r = _book_cruise(fl, r, cond)
+    _, book_r = _book_cruise(fl, f, cond)
     note = (f"still-air range of the same cruise ({how}); the published figure is a ground distance with "
             f"unknown winds, so it is shown, not checked")
-    return Outcome(r.figures["range_m"], book_r, "ok", note + ".")
+    return Outcome(f.range_m, book_r, "ok", note + ".")
 
 
 def mean_ground_speed(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outcome:
     """The cruise's mean true airspeed, set against a published mean ground speed [m/s]."""
-    r, how = _cruise_leg_checked(fl, cond)
-    if r is None:
+    f, how = _cruise_leg_checked(fl, cond)
+    if f is None:
         return Outcome(math.nan, None, "run_failed", how)
-    book_e, book_r = _book_cruise(fl, r, cond)
-    sim = r.figures["tas_mean_mps"]
+    book_e, book_r = _book_cruise(fl, f, cond)
+    sim = f.tas_mean_mps
     note = (f"mean airspeed of the same cruise in still air; the published mean ground speed implies a mean "
             f"tailwind component of {fig.value - sim:+.1f} m/s if the aircraft flew this schedule, shown, not "
             f"checked")
@@ -79,12 +79,12 @@ def mean_ground_speed(fl: Flights, fig: PublishedFigure, cond: FlightCondition) 
 
 def cruise_altitude(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outcome:
     """The cruise's mean altitude, a condition of the flight flown as given [m]."""
-    r, _ = _cruise_leg_checked(fl, cond)
-    if r is None:
+    f, _ = _cruise_leg_checked(fl, cond)
+    if f is None:
         return Outcome(math.nan, None, "run_failed", "the cruise did not complete")
     note = (f"a condition of the flight, flown as given (largest deviation "
-            f"{r.figures['altitude_max_dev_m']:.1f} m)")
-    return Outcome(r.figures["altitude_mean_m"], fig.value, "ok", note + ".")
+            f"{f.altitude_max_dev_m:.1f} m)")
+    return Outcome(f.altitude_mean_m, fig.value, "ok", note + ".")
 
 
 def _burned_text(fl: Flights, cond: FlightCondition) -> str:
@@ -95,25 +95,26 @@ def _burned_text(fl: Flights, cond: FlightCondition) -> str:
     return f"{cond.fuel_burned_kg:.2f} kg of the {fuel:.2f} kg on board had burned, as the flight's had"
 
 
-def _cruise_leg_checked(fl: Flights, cond: FlightCondition) -> tuple[FlightResult | None, str]:
-    """The condition's cruise and how it was flown, or None and why it did not complete."""
+def _cruise_leg_checked(fl: Flights, cond: FlightCondition) -> tuple[CruiseFigures | None, str]:
+    """The condition's cruise figures and how it was flown, or None and why it did not complete."""
     r = fl.cruise_leg(cond)
-    if not r.ok or "endurance_s" not in r.figures:
+    f = r.figures_of(CruiseFigures)
+    if not r.ok or f is None:
         return None, f"the cruise did not complete: {r.message}"
-    f = r.figures
-    capped = f.get("cl_cmd", 0.0) >= 0.9 * fl.ac.aero.cl_max - 1e-6
+    assert f.sfc_per_m is not None  # the published cruises are of fuel-burning aircraft: a piston's
+    capped = (f.cl_cmd if f.cl_cmd is not None else 0.0) >= 0.9 * fl.ac.aero.cl_max - 1e-6
     which = "0.9 C_Lmax, the (L/D)max C_L being beyond it" if capped else "the (L/D)max C_L"
-    how = (f"cruise at {f['altitude_mean_m']:.0f} m, constant C_L {f['cl_mean']:.3f} ({which}), "
-           f"{f['tas_start_mps']:.1f} to {f['tas_end_mps']:.1f} m/s TAS, until {_burned_text(fl, cond)}: "
-           f"mean eta {f['propeller_efficiency']:.3f}, mean shaft power "
-           f"{f['mean_shaft_power_w']:.0f} W, c {f['sfc_per_m'] / u.G0 / u.KILOGRAM_PER_KILOWATT_HOUR:.3f} kg/kWh")
-    return r, how
+    how = (f"cruise at {f.altitude_mean_m:.0f} m, constant C_L {f.cl_mean:.3f} ({which}), "
+           f"{f.tas_start_mps:.1f} to {f.tas_end_mps:.1f} m/s TAS, until {_burned_text(fl, cond)}: "
+           f"mean eta {f.propeller_efficiency:.3f}, mean shaft power "
+           f"{f.mean_shaft_power_w:.0f} W, c {f.sfc_per_m / u.G0 / u.KILOGRAM_PER_KILOWATT_HOUR:.3f} kg/kWh")
+    return f, how
 
 
-def _book_cruise(fl: Flights, r: FlightResult, cond: FlightCondition) -> tuple[float, float]:
+def _book_cruise(fl: Flights, f: CruiseFigures, cond: FlightCondition) -> tuple[float, float]:
     """(endurance [s], range [m]) of the book at the C_L flown, spec constants (eqs. 4.12, 4.19)."""
     b = fl.book_ac
-    cl = r.figures.get("cl_cmd", r.figures["cl_mean"])
+    cl = f.cl_cmd if f.cl_cmd is not None else f.cl_mean
     cd = float(book.drag_coefficient(cl, b.cd0, b.aspect_ratio, b.oswald_efficiency))
     w_final = b.weight_takeoff_n - fl.burn_kg(cond) * u.G0  # the fuel the flight burned
     e = float(book.endurance_propeller(b.propeller_efficiency, b.sfc_per_m, cl, cd, cond.density_kgm3,

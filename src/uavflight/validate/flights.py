@@ -26,7 +26,7 @@ from ..errors import UavflightError
 from ..maneuvers import climb_curve, cruise, glide, max_level_speed, stall, trimmed_session
 from ..model import Aircraft
 from ..predict import BookAircraft, book_aircraft_from_spec
-from ..results import ClimbCurve, FlightResult, Progress, TrimResult
+from ..results import ClimbCurve, FlightResult, GlideFigures, Progress, TrimResult
 from .conditions import FlightCondition, matched_session
 from .data import PublishedFigure, ValidationData
 
@@ -72,7 +72,8 @@ class GlidePoint:
     @property
     def ratio(self) -> float:
         """The glide ratio, NaN when the glide failed [-]."""
-        return self.flight.figures.get("glide_ratio", math.nan) if self.flight.ok else math.nan
+        f = self.flight.figures_of(GlideFigures)
+        return f.glide_ratio if self.flight.ok and f is not None else math.nan
 
 
 class Flights:
@@ -206,8 +207,8 @@ class Flights:
 
         def fly(eas: float) -> GlidePoint:
             r = glide(self.ac, h0, eas / math.sqrt(sigma_mid))
-            f = r.figures
-            flown = equivalent_airspeed(f["tas_mps"], f["density_kgm3"]) if r.ok and "tas_mps" in f else eas
+            f = r.figures_of(GlideFigures)
+            flown = equivalent_airspeed(f.tas_mps, f.density_kgm3) if r.ok and f is not None else eas
             return GlidePoint(flown, r)
 
         points = sorted((fly(v) for v in sorted(set(targets))), key=lambda p: p.eas_mps)

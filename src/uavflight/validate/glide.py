@@ -18,7 +18,7 @@ import numpy as np
 from .. import book
 from .. import units as u
 from ..atmosphere import RHO0
-from ..results import FlightResult
+from ..results import FlightResult, GlideFigures
 from .conditions import FlightCondition
 from .data import PublishedFigure
 from .flights import GLIDE_ALTITUDE_ALLOWANCE_M, Flights, GlidePoint, Handler, Outcome
@@ -61,14 +61,15 @@ def _glide_note(fl: Flights, fig: PublishedFigure, cond: FlightCondition, best: 
                 points: list[GlidePoint]) -> str:
     """The glides as flown, the polar they fit with the windmilling propeller, and the polar the
     published speed and ratio imply."""
-    f = best.flight.figures
-    prop_drag = -f["thrust_n"]
+    f = best.flight.figures_of(GlideFigures)
+    assert f is not None  # the best glide has a finite ratio, so it was measured
+    prop_drag = -f.thrust_n
     sweep = ", ".join(f"{p.eas_mps / u.KNOT:.0f} kt {p.ratio:.2f}" for p in points if math.isfinite(p.ratio))
     parts = [f"power-off glides (engine stopped, propeller windmilling) from "
              f"{GLIDE_ALTITUDE_ALLOWANCE_M + cond.pressure_altitude_m:.0f} m, averaged over the last half, "
              f"EAS and glide ratio: {sweep}; at the best the windmilling propeller adds {prop_drag:.0f} N to "
-             f"{f['drag_n']:.0f} N of airframe drag "
-             f"({100 * prop_drag / (f['drag_n'] + prop_drag):.0f} % of the total)"]
+             f"{f.drag_n:.0f} N of airframe drag "
+             f"({100 * prop_drag / (f.drag_n + prop_drag):.0f} % of the total)"]
     pub_speed = [p for p in points if cond.airspeed_eas_mps is not None
                  and abs(p.eas_mps - cond.airspeed_eas_mps) < 0.01 * cond.airspeed_eas_mps]
     if pub_speed:
@@ -108,11 +109,12 @@ def _flown_polar(glides: Sequence[FlightResult], wing_area_m2: float, aspect_rat
     """(C_D0, e) of a parabola C_D = C_D0 + C_L^2 / (pi A e) fitted to glides, with the propeller's
     windmilling drag (negative thrust) counted as drag; None with fewer than three glides."""
     cl, cd = [], []
-    for g in glides:
-        f = g.figures
-        q = 0.5 * f["density_kgm3"] * f["tas_mps"] ** 2
-        cl.append(f["lift_n"] / (q * wing_area_m2))
-        cd.append((f["drag_n"] - f["thrust_n"]) / (q * wing_area_m2))
+    for f in (g.figures_of(GlideFigures) for g in glides):
+        if f is None:  # not measured: the caller passes only glides with a ratio
+            continue
+        q = 0.5 * f.density_kgm3 * f.tas_mps ** 2
+        cl.append(f.lift_n / (q * wing_area_m2))
+        cd.append((f.drag_n - f.thrust_n) / (q * wing_area_m2))
     if len(cl) < 3:
         return None
     k, cd0 = np.polyfit(np.square(cl), cd, 1)

@@ -16,6 +16,7 @@ from types import MappingProxyType
 
 from .. import book
 from .. import units as u
+from ..results import StallFigures
 from .conditions import FlightCondition
 from .data import PublishedFigure
 from .flights import Flights, Handler, Outcome, speed_in
@@ -28,18 +29,18 @@ CERTIFICATION_STALL_DECELERATION_MPS2 = 1.0 * u.KNOT
 def stall_speed(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outcome:
     """The stall speed by the figure's ``stall_definition``, in its airspeed type [m/s]."""
     r = fl.stall_run(cond)
-    if not r.ok or "stall_speed_mps" not in r.figures:
+    f = r.figures_of(StallFigures)
+    if not r.ok or f is None:
         return Outcome(math.nan, None, "run_failed", f"the stall run did not complete: {r.message}")
-    f = r.figures
-    one_g = speed_in(fig, cond, f["stall_speed_mps"], f["density_kgm3"])
-    minimum = speed_in(fig, cond, f["minimum_tas_mps"], f["density_at_minimum_kgm3"])
+    one_g = speed_in(fig, cond, f.stall_speed_mps, f.density_kgm3)
+    minimum = speed_in(fig, cond, f.minimum_tas_mps, f.density_at_minimum_kgm3)
     s = fl.spec.wing.area_m2
     book_vs = float(book.stall_speed(fl.weight_n, cond.density_kgm3, s, fl.book_ac.cl_max))
     book_vs = speed_in(fig, cond, book_vs, cond.density_kgm3)
     v_pub_tas = fig.value if fig.airspeed_type == "tas" else cond.tas_from_eas(fig.value)
-    cl_pub = 2 * f["weight_n"] / (cond.density_kgm3 * s * v_pub_tas**2)
+    cl_pub = 2 * f.weight_n / (cond.density_kgm3 * s * v_pub_tas**2)
     k = fig.display_factor()
-    decel, peak = f["deceleration_mps2"], f["peak_deceleration_mps2"]
+    decel, peak = f.deceleration_mps2, f.peak_deceleration_mps2
     status = "ok"
     if fig.conditions["stall_definition"] == "minimum_speed":
         sim = minimum
@@ -54,10 +55,10 @@ def stall_speed(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Out
         sim = one_g
         how = (f"the 1-g speed at that C_L (the book's eq. 3.5 definition); the minimum speed reached was "
                f"{minimum / k:.1f} kt at {decel / u.KNOT:.2f} kt/s")
-    note = (f"idle deceleration, wings level: C_L peaked at {f['cl_max']:.3f} (generated C_Lmax "
+    note = (f"idle deceleration, wings level: C_L peaked at {f.cl_max:.3f} (generated C_Lmax "
             f"{fl.ac.aero.cl_max:.3f} from the section c_l,max {fl.spec.wing.airfoil.cl_max:.2f}) at load "
-            f"factor {f['load_factor_at_cl_max']:.3f}. Compared: {how}. At 1 g the published speed needs "
-            f"C_Lmax {cl_pub:.3f} ({pct(cl_pub / f['cl_max'] - 1)} on the C_L reached): a miss points at the "
+            f"factor {f.load_factor_at_cl_max:.3f}. Compared: {how}. At 1 g the published speed needs "
+            f"C_Lmax {cl_pub:.3f} ({pct(cl_pub / f.cl_max - 1)} on the C_L reached): a miss points at the "
             f"section c_l,max estimate and the 2-D to 3-D C_Lmax model (no washout, no flap gap or fuselage "
             f"effects)")
     return Outcome(sim, book_vs, status, note + ".")
