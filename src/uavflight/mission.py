@@ -22,6 +22,7 @@ from .maneuvers import (
     climb,
     climb_curve,
     cruise,
+    cruise_lift_coefficient,
     glide,
     loiter,
     loiter_lift_coefficient,
@@ -34,7 +35,6 @@ from .predict import BookPrediction, book_aircraft_from_spec, predict
 from .results import (
     ClimbCurve,
     Comparison,
-    CruiseFigures,
     FlightResult,
     GlideFigures,
     MissionResult,
@@ -107,9 +107,9 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
     flights["climb"] = climb(ac, 0.0, plan.cruise_altitude_m, best_v, progress=progress)
     flights["cruise"] = cruise(ac, plan.cruise_altitude_m, reserve_fraction=plan.reserve_fraction,
                                progress=progress)
-    cruise_fig = flights["cruise"].figures_of(CruiseFigures)
-    cl_cruise = cruise_fig.cl_cmd if cruise_fig is not None and cruise_fig.cl_cmd is not None else 0.0
-    if loiter_lift_coefficient(ac) > cl_cruise + 1e-6:
+    # the cruise holds the range C_L (cruise() with neither cl nor speed): the loiter is a flight of
+    # its own unless both are capped at the same 0.9 C_Lmax
+    if loiter_lift_coefficient(ac) > cruise_lift_coefficient(ac) + 1e-6:
         flights["loiter"] = loiter(ac, plan.cruise_altitude_m, reserve_fraction=plan.reserve_fraction,
                                    progress=progress)
     else:
