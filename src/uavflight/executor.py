@@ -233,12 +233,6 @@ class _Properties:
         else:
             self.sess[name] = value
 
-    def reader(self, name: str) -> Callable[[], float]:
-        if name.startswith(p.LOCAL_PREFIX):
-            local = self.local
-            return lambda: local[name]
-        return self.sess.node(name).get_double_value
-
     def stepper(self, ends: tuple, run: Callable[[], object]
                 ) -> tuple[Callable[[], int], Callable[[int], tuple[int, int]]]:
         """Two functions for a stage's ``ends``: ``now()``, the index of the first end test that
@@ -367,10 +361,17 @@ class _Executor:
                         self.progress(prog.name, elapsed, limit_s)
                         next_report = elapsed + report_every
             if fired.status != "ok":
-                rec.sample()
-                return fired.status, fired.message
-        rec.sample()
-        return "ok", fired.message if fired is not None else ""
+                return self._last_sample(rec, sess, t0, prog, terrain_m, idx) or (fired.status, fired.message)
+        return self._last_sample(rec, sess, t0, prog, terrain_m, idx) or ("ok", fired.message if fired else "")
+
+    def _last_sample(self, rec: Recorder, sess: Session, t0: float, prog: Program, terrain_m: float,
+                     idx: tuple[int, int, int, int]) -> tuple[str, str] | None:
+        """The program's closing sample, checked as every sample is: a departure on the very step a
+        program ends is still a departure (and a NaN row is not kept)."""
+        why = self._departure(rec.sample(), sess.sim_time_s - t0, prog.allow_stall, terrain_m, idx)
+        if why is not None and why[0] == "diverged":
+            rec.discard_last()
+        return why
 
     def _departure(self, row: np.ndarray, elapsed: float, allow_stall: bool, terrain_m: float,
                    idx: tuple[int, int, int, int]) -> tuple[str, str] | None:

@@ -102,6 +102,8 @@ def plan_events(plan: Plan, kind: PropulsionKind) -> tuple[list[Event], dict[str
             saved = [Set(ENERGY_SAVED, Prop(counter))] if counter is not None else []
             sets = [*saved, *_ic(tr.altitude_ft, tr.vt_fps, tr.gamma_rad), *AUTOPILOT_OFF, *_start(kind)]
             if kind.spinup_s > 0:  # one step of spin-up first, as the executor's mid-flight trim: the trim waits a step
+                # (at the script's step, where the executor trims at TRIM_DT_S or finer: the same
+                # trim on the bundled aircraft, tests/integration/test_export_maneuvers.py)
                 events.append(Event(f"{prog.name}: trim conditions", (at(phase), *extra),
                                     (*sets, timer(dt, dt), to(phase + 1))))
                 events.append(Event(f"{prog.name}: trim", (at(phase + 1), Test(p.SIM_TIME_S, "ge", Prop(STAGE_END_S))),

@@ -330,10 +330,15 @@ def run_jsbsim_script(root: str | Path, script: str, max_steps: int = 10**8) -> 
     """
     fdm = jsbsim.FGFDMExec(str(Path(root).resolve()))
     fdm.set_debug_level(0)
+    why = ""
     with captured_console() as console:
-        loaded = fdm.load_script(script)
+        try:
+            loaded = fdm.load_script(script)
+        except (OSError, RuntimeError) as exc:  # the Python module raises for a file it cannot find
+            loaded, why = False, str(exc)
     if not loaded:
-        raise SimulationError(f"JSBSim could not load the script {script!r} under {root}:\n{console.read().strip()}")
+        raise SimulationError(f"JSBSim could not load the script {script!r} under {root}: "
+                              f"{why or console.read().strip()}")
     fdm.run_ic()
     run = fdm.run
     for _ in range(max_steps):

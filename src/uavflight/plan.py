@@ -45,11 +45,22 @@ class EndTest:
 
 @dataclass(frozen=True)
 class Stage:
-    """A part of a program with fixed modes: what it sets at its start and what ends it."""
+    """A part of a program with fixed modes: what it sets at its start and what ends it.
+
+    The plan's own properties (``uavflight/*``) change only by a stage's sets, so they are
+    constants while the stage flies (the executor relies on it).
+    """
 
     sets: tuple[Set, ...]
     ends: tuple[EndTest, ...]
     duration_limit_s: float  # the longest it can last [s]
+
+    def __post_init__(self) -> None:
+        if not self.ends:
+            raise ValueError("a stage needs at least one end test (a time limit, at least)")
+        for e in self.ends:
+            if isinstance(e.test, AllOf) and not e.test.tests:
+                raise ValueError(f"the end test {e.status!r} ({e.message}) is an empty AllOf")
 
 
 @dataclass(frozen=True)

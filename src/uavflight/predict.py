@@ -52,8 +52,8 @@ class BookAircraft:
 
     @property
     def sfc_per_m(self) -> float | None:
-        """The book's c [1/m] for a kind that has one, else None; removed once validate.py reads it
-        from ``propulsion``."""
+        """The book's c [1/m] for a kind that has one, else None (the validation's fuel-burn figures,
+        :mod:`uavflight.validate.endurance`, read it)."""
         return getattr(self.propulsion, "sfc_per_m", None)
 
     def shaft_power_w(self, altitude_m: float) -> float:

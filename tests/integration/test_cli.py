@@ -7,8 +7,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
+
+from uavflight.export import read_output_csv
+from uavflight.fdm import run_jsbsim_script
+from uavflight.units import FOOT
 
 ROOT = Path(__file__).resolve().parents[2]
 SENTINEL = ROOT / "aircraft" / "sentinel.yaml"
@@ -100,7 +105,7 @@ def test_run_main_job_end_to_end(tmp_path, spec):
     src = ROOT / "aircraft" / f"{spec}.yaml"
     shutil.copy(src, tmp_path / src.name)
     out = tmp_path / "out"
-    r = uavflight("run", str(tmp_path / src.name), "-o", str(out), "--json")
+    r = uavflight("run", str(tmp_path / src.name), "-o", str(out), "--json", "--export", str(tmp_path / "jsbsim"))
     doc = json.loads(r.stdout)
     failed = [c for c in doc["comparisons"] if c["passed"] is False]
     assert r.returncode == 0, "\n".join(
@@ -122,6 +127,49 @@ def test_run_main_job_end_to_end(tmp_path, spec):
     assert (out / "index.html").is_file() and (out / "report.md").is_file()
     assert (out / "power_curves.png").is_file()
     assert (out / "aircraft" / spec / f"{spec}.xml").is_file()
+    # --export: each flight of the main job as a plain JSBSim script, flying the trajectory the
+    # mission recorded (its CSV) at every row JSBSim writes while the flight lasts
+    exported = sorted(p.stem for p in (tmp_path / "jsbsim").glob("*.xml"))
+    assert exported == sorted(f for f in ("climb", "cruise", "loiter", "glide", "stall")
+                              if (out / f"{f}.csv").is_file())
+    for flight in exported:
+        run_jsbsim_script(tmp_path / "jsbsim", f"{flight}.xml")
+        rows = read_output_csv(tmp_path / "jsbsim" / f"{flight}.csv")
+        own = np.genfromtxt(out / f"{flight}.csv", delimiter=",", names=True)
+        tj = rows["simulation/sim-time-sec"]
+        during = (tj >= own["time_s"][0] - 1e-9) & (tj <= own["time_s"][-1] + 1e-9)
+        i = np.searchsorted(own["time_s"], tj[during] - 1e-9)
+        assert np.all(np.abs(own["time_s"][i] - tj[during]) < 1e-6), flight
+        # 1 mm: both runs are the same arithmetic (measured 0 to 2e-9 m); the mission's CSV prints
+        # 10 significant digits, 0.1 mm at 1,000 m
+        dh = np.max(np.abs(own["altitude_m"][i] - rows["position/h-sl-ft"][during] * FOOT))
+        assert dh < 1e-3, f"{flight}: the exported script's altitude differs by {dh:.3g} m"
+
+
+def test_a_script_jsbsim_cannot_load_is_an_error_with_its_message(tmp_path):
+    from uavflight.errors import SimulationError
+
+    with pytest.raises(SimulationError, match=r"could not load the script 'missing\.xml'"):
+        run_jsbsim_script(tmp_path, "missing.xml")
+
+
+def test_a_file_in_the_export_path_is_exit_2_before_flying(tmp_path):
+    blocker = tmp_path / "not-a-dir"
+    blocker.write_text("")
+    r = uavflight("glide", str(SENTINEL), "--export", str(blocker / "jsbsim"))
+    assert r.returncode == 2
+    assert "--export" in r.stderr and "not a directory" in r.stderr and "Traceback" not in r.stderr
+    assert list(tmp_path.iterdir()) == [blocker]
+
+
+def test_a_single_flight_exports_a_script_jsbsim_flies(tmp_path):
+    r = uavflight("glide", str(SENTINEL), "--export", str(tmp_path / "jsbsim"), "-o", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stderr
+    assert "exported" in r.stdout
+    end_s = run_jsbsim_script(tmp_path / "jsbsim", "glide.xml")
+    rows = read_output_csv(tmp_path / "jsbsim" / "glide.csv")
+    assert end_s > 100.0 and len(rows["position/h-sl-ft"]) > 200  # the 120 s glide, by plain JSBSim
+    assert (tmp_path / "jsbsim" / "aircraft" / "sentinel" / "sentinel.xml").is_file()
 
 
 def test_run_validate_without_a_data_file_is_exit_2_before_flying(tmp_path):

@@ -23,7 +23,7 @@ STAGES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("boundary", ("properties", "fdm")),
     ("plans", ("plan",)),
     ("results", ("results", "figures")),
-    ("executor", ("propulsion_kinds", "executor", "export")),
+    ("executor", ("executor", "export")),
     ("maneuvers", ("maneuvers",)),
     ("comparison", ("compare",)),
     ("flight tests", ("flighttest.",)),
@@ -107,6 +107,6 @@ def test_a_module_imports_only_its_own_and_earlier_stages(module):
 
 def test_reports_and_comparison_import_no_simulator():
     """Reports, plots and the comparison read results; they never pull in jsbsim or the flying."""
-    flying = {"fdm", "executor", "maneuvers", "export", "propulsion_kinds"}
+    flying = {"fdm", "executor", "maneuvers", "export"}
     for module in ("results", "figures", "compare", "plots", "report"):
         assert flying.isdisjoint(n for _, n in _imports(module)), module

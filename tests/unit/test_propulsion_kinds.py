@@ -129,9 +129,12 @@ def test_the_kinds_speak_jsbsims_engine_names_as_properties_spells_them():
     from uavflight import properties
     from uavflight.propulsion import protocol
 
-    for name in ("THROTTLE_CMD", "MIXTURE_CMD", "MAGNETO_CMD", "SET_RUNNING", "TOTAL_FUEL_LBS"):
-        assert getattr(protocol, name) == getattr(properties, name), name
+    # JSBSim 1.3's names (FGFCS, FGPropulsion), spelled out: a typo in either module fails here
+    expected = {"THROTTLE_CMD": "fcs/throttle-cmd-norm", "MIXTURE_CMD": "fcs/mixture-cmd-norm",
+                "MAGNETO_CMD": "propulsion/magneto_cmd", "SET_RUNNING": "propulsion/set-running",
+                "TOTAL_FUEL_LBS": "propulsion/total-fuel-lbs"}
+    for name, prop in expected.items():
+        assert getattr(protocol, name) == prop, name
+        assert getattr(properties, name) == prop, name
+    # a kind's recorded channel is read by the recorder as a Channel: the same fields, in order
     assert [f.name for f in dc.fields(protocol.RecordedChannel)] == [f.name for f in dc.fields(properties.Channel)]
-    for kind in pm.KINDS.values():
-        for c in kind.channels:
-            assert properties.Channel(c.name, c.prop, c.to_si) == properties.Channel(**dc.asdict(c))

@@ -79,7 +79,7 @@ def _ok_message(seg: Segment, f: SegmentFigures | None, how: str) -> str:
 
 def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> SegmentFigures | None:
     """A flown segment's figures from its history [SI]: duration, altitude and speed at both ends,
-    fuel or energy used, and the kind's own (climb time; cruise's :func:`~uavflight.maneuvers.
+    fuel or energy used, and the kind's own (climb time; cruise's :func:`~uavflight.figures.
     cruise_figures`; glide ratio and sink rate over the second half; C_Lmax and stall speed); None
     for fewer than two samples."""
     if len(h) < 2:

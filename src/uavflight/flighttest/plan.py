@@ -95,7 +95,7 @@ class FlightPlan:
 
 
 @dataclass
-class _Flight:
+class _PlanState:
     """The flight so far, as the next segment's builder finds it."""
 
     ac: Aircraft
@@ -125,10 +125,10 @@ class _Built:
     allow_stall: bool = False
 
 
-Builder = Callable[[Segment, _Flight, list[Set]], _Built]
+Builder = Callable[[Segment, _PlanState, list[Set]], _Built]
 
 
-def _trim(seg: TrimSegment, f: _Flight, sets: list[Set]) -> _Built:
+def _trim(seg: TrimSegment, f: _PlanState, sets: list[Set]) -> _Built:
     trim_step = None
     first_as_initial = f.index == 0 and seg.altitude_m is None and seg.tas_mps is None and \
         seg.gamma_deg == f.gamma_deg
@@ -150,7 +150,7 @@ def _trim(seg: TrimSegment, f: _Flight, sets: list[Set]) -> _Built:
                   trim_step)
 
 
-def _climb(seg: ClimbSegment, f: _Flight, sets: list[Set]) -> _Built:
+def _climb(seg: ClimbSegment, f: _PlanState, sets: list[Set]) -> _Built:
     v = seg.tas_mps or f.tas_mps
     point = steady_climb(f.ac, f.start_m, v)
     if point.status == "ok" and point.trim is not None:
@@ -172,7 +172,7 @@ def _climb(seg: ClimbSegment, f: _Flight, sets: list[Set]) -> _Built:
     ), seg.max_time_s)])
 
 
-def _cruise(seg: CruiseSegment, f: _Flight, sets: list[Set]) -> _Built:
+def _cruise(seg: CruiseSegment, f: _PlanState, sets: list[Set]) -> _Built:
     ac = f.ac
     cl = seg.cl
     if seg.kind == "loiter":
@@ -219,7 +219,7 @@ def _cruise(seg: CruiseSegment, f: _Flight, sets: list[Set]) -> _Built:
     return _Built([Stage(tuple(sets), tuple(ends), limit)])
 
 
-def _glide(seg: GlideSegment, f: _Flight, sets: list[Set]) -> _Built:
+def _glide(seg: GlideSegment, f: _PlanState, sets: list[Set]) -> _Built:
     ac = f.ac
     cl_ld = cruise_lift_coefficient(ac)
     v = seg.tas_mps if seg.tas_mps is not None else ac.speed_for_cl_mps(cl_ld, f.start_m)
@@ -241,7 +241,7 @@ def _glide(seg: GlideSegment, f: _Flight, sets: list[Set]) -> _Built:
     ), seg.max_time_s)])
 
 
-def _stall(seg: StallSegment, f: _Flight, sets: list[Set]) -> _Built:
+def _stall(seg: StallSegment, f: _PlanState, sets: list[Set]) -> _Built:
     # maneuvers.stall's entry (14 CFR 23.201): the autopilot's stall entry closes the throttle from
     # its setting now and, under altitude hold, flies the descending path of a 0.9 kt/s deceleration
     # from the altitude held (the one held on, or the altitude now when altitude hold engages here);
@@ -268,7 +268,7 @@ def _stall(seg: StallSegment, f: _Flight, sets: list[Set]) -> _Built:
     ], allow_stall=True)
 
 
-def _doublet(seg: ElevatorDoublet, f: _Flight, sets: list[Set]) -> _Built:
+def _doublet(seg: ElevatorDoublet, f: _PlanState, sets: list[Set]) -> _Built:
     a = math.radians(seg.amplitude_deg) / f.ac.aero.elevator_limit_rad
     half = 0.5 * seg.duration_s
     stick = p.HELD_STICK  # the elevator the autopilot was holding
@@ -285,7 +285,7 @@ def _doublet(seg: ElevatorDoublet, f: _Flight, sets: list[Set]) -> _Built:
     ])
 
 
-def _throttle_step(seg: ThrottleStep, f: _Flight, sets: list[Set]) -> _Built:
+def _throttle_step(seg: ThrottleStep, f: _PlanState, sets: list[Set]) -> _Built:
     sets += [*f.restart(), *throttle_fixed(k(seg.to)), Set(p.AP_CL_HOLD_ON, k(0)), Set(p.ELEVATOR_CMD, k(0))]
     f.engine_off = False
     if seg.pitch_hold == "altitude":
@@ -310,7 +310,7 @@ BUILDERS: dict[type, Builder] = {
 def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
     """The program of every segment of ``script`` for the generated aircraft ``ac``."""
     init = script.initial
-    f = _Flight(ac, kind_of(ac.spec), DT_S, tas_mps=init.tas_mps, gamma_deg=init.gamma_deg)
+    f = _PlanState(ac, kind_of(ac.spec), DT_S, tas_mps=init.tas_mps, gamma_deg=init.gamma_deg)
     programs: list[Program] = []
     for i, (seg, planned) in enumerate(zip(script.segments, _plan_altitudes(init, script.segments), strict=True)):
         f.index, f.start_m = i, planned.start_m

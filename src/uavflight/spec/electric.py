@@ -39,7 +39,8 @@ class ElectricSection(PropellerDrivenSection):
     motor_efficiency: float  # battery-to-shaft (motor and controller) efficiency [-]
     battery: Battery
     type: ClassVar[str] = "electric"
-    #: Kept for validate.py until it asks the kind; removed then.
+    #: Read by the validation's climb note (uavflight.validate.climb), which speaks of a piston engine's
+    #: rated rpm; every other stage asks the kind (uavflight.propulsion.kind_of).
     is_electric: ClassVar[bool] = True
 
 

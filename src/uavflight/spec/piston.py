@@ -23,7 +23,8 @@ class PistonSection(PropellerDrivenSection):
 
     sfc_kg_per_kwh: float  # brake specific fuel consumption, the book's c (eq. 4.7) [kg/kWh]
     type: ClassVar[str] = "piston"
-    #: Kept for validate.py until it asks the kind; removed then.
+    #: Read by the validation's climb note (uavflight.validate.climb), which speaks of a piston engine's
+    #: rated rpm; every other stage asks the kind (uavflight.propulsion.kind_of).
     is_electric: ClassVar[bool] = False
 
 
