@@ -38,7 +38,8 @@ def test_fig_4_4_range_chart_matches_mixed_unit_form(lift_to_drag, weight_ratio)
 
 
 def test_fig_4_4_range_chart_printed_point():
-    # BOOK-EQUATIONS.md: L/D = 20 at W_final/W_takeoff = 0.4 reads about 12,980 statute miles;
+    # Fahlstrom & Gleason fig. 4.4 (eta 0.85, c 0.45 lb/(hp h)): L/D = 20 at W_final/W_takeoff = 0.4 reads
+    # about 12,980 statute miles;
     # the chart spans 0-15,000 mi, so +-50 mi is well inside its reading accuracy.
     c = u.sfc_per_m_from_lb_per_hp_h(0.45)
     r_mi = book.breguet_range_propeller(0.85, c, 20.0, 1.0, 0.4) / u.STATUTE_MILE
