@@ -45,7 +45,9 @@ from .plan import (
     Program,
     Stage,
     as_sets,
+    cl_hold,
     condition,
+    heading_hold,
     k,
     time_is_up,
     timer,
@@ -261,16 +263,12 @@ def _engage(pitch_mode: int, throttle_mode: int, altitude_m: float | None = None
             cl: float | None = None) -> list[Set]:
     """The autopilot engaged from the trim just made: its attitude as the reference, wings level
     on the heading it has, and the modes and targets given."""
-    sets = [Set(p.AP_THETA_REF_RAD, Prop(p.THETA_RAD)), Set(p.AP_WINGS_LEVEL_ON, k(1)), Set(p.AP_ROLL_CMD_RAD, k(0)),
-            Set(p.AP_HEADING_CMD_RAD, Prop(p.PSI_RAD)), Set(p.AP_HEADING_HOLD_ON, k(1)), Set(p.AP_YAW_DAMPER_ON, k(1))]
+    sets = [Set(p.AP_THETA_REF_RAD, Prop(p.THETA_RAD)), *heading_hold(Prop(p.PSI_RAD))]
     if altitude_m is not None:
         sets.append(Set(p.AP_ALTITUDE_CMD_FT, p.altitude_ft(altitude_m)))
     if tas_mps is not None:
         sets.append(Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(tas_mps)))
-    sets.append(Set(p.AP_CL_HOLD_ON, k(1 if cl is not None else 0)))
-    if cl is not None:
-        sets.append(Set(p.AP_CL_CMD, k(cl)))
-    return [*sets, Set(p.AP_PITCH_MODE, k(pitch_mode)), Set(p.AP_THROTTLE_MODE, k(throttle_mode))]
+    return [*sets, *cl_hold(cl), Set(p.AP_PITCH_MODE, k(pitch_mode)), Set(p.AP_THROTTLE_MODE, k(throttle_mode))]
 
 
 def _plan(name: str, altitude_m: float, tas_mps: float, gamma_rad: float, stages: list[Stage], dt_s: float,

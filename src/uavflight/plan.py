@@ -177,7 +177,7 @@ AUTOPILOT_OFF: tuple[Set, ...] = (
 
 def as_sets(values: tuple[tuple[str, float], ...]) -> list[Set]:
     """A propulsion kind's (property, value) pairs as constant sets."""
-    return p.values_as_sets(values)
+    return [Set(name, Const(value)) for name, value in values]
 
 
 def condition(prop: str, op: str, value: float) -> Test:

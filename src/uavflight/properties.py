@@ -271,8 +271,3 @@ def distance_at_least(prop: str) -> Test:
 LEVEL_THETA: Expr = Difference(Prop(THETA_RAD), Prop(GAMMA_RAD))
 #: The stick the pitch autopilot is holding: the elevator command plus the autopilot's share
 HELD_STICK: Expr = Sum((Prop(ELEVATOR_CMD), Prop(AP_ELEVATOR_CMD)))
-
-
-def values_as_sets(values: tuple[tuple[str, float], ...]) -> list[Set]:
-    """(property, value) pairs as constant sets."""
-    return [Set(name, Const(value)) for name, value in values]

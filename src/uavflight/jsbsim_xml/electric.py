@@ -37,8 +37,7 @@ from .propulsion import (
     PropulsionXml,
     Vec3,
     g,
-    propeller_header,
-    propeller_xml,
+    propeller_driven_xml,
     propulsion_element,
     throttle_channel,
 )
@@ -172,13 +171,5 @@ def write(spec: AircraftSpec, model: ElectricPropulsion, thrust_location_m: Vec3
     """The electric aircraft's propulsion element (no tank: ``tank_location_m`` is unused), engine,
     propeller and power-system files and header lines (positions in JSBSim's structural frame [m])."""
     name = spec.name
-    return PropulsionXml(
-        propulsion_element=propulsion_element(name, thrust_location_m),
-        files={
-            f"Engines/{name}_engine.xml": _engine_xml(model),
-            f"Engines/{name}_prop.xml": propeller_xml(name, model.propeller),
-            f"Systems/{name}_power.xml": _system_xml(model),
-        },
-        system_files=[f"{name}_power"],
-        header_lines=[*propeller_header(model.propeller), *_header(spec, model)],
-    )
+    return propeller_driven_xml(name, model.propeller, propulsion_element(name, thrust_location_m),
+                                _engine_xml(model), _system_xml(model), _header(spec, model))

@@ -56,8 +56,7 @@ from .propulsion import (
     Vec3,
     g,
     location,
-    propeller_header,
-    propeller_xml,
+    propeller_driven_xml,
     propulsion_element,
     throttle_channel,
 )
@@ -221,14 +220,7 @@ def write(spec: AircraftSpec, model: PistonPropulsion, thrust_location_m: Vec3, 
     """The piston aircraft's propulsion element, engine, propeller and power-system files and
     header lines (positions in JSBSim's structural frame [m])."""
     name = spec.name
-    return PropulsionXml(
-        propulsion_element=propulsion_element(name, thrust_location_m, feed="    <feed>0</feed>\n",
-                                              after_engine=_tank_xml(model, tank_location_m)),
-        files={
-            f"Engines/{name}_engine.xml": _engine_xml(model),
-            f"Engines/{name}_prop.xml": propeller_xml(name, model.propeller),
-            f"Systems/{name}_power.xml": _system_xml(model),
-        },
-        system_files=[f"{name}_power"],
-        header_lines=[*propeller_header(model.propeller), *_header(spec, model)],
-    )
+    element = propulsion_element(name, thrust_location_m, feed="    <feed>0</feed>\n",
+                                 after_engine=_tank_xml(model, tank_location_m))
+    return propeller_driven_xml(name, model.propeller, element, _engine_xml(model), _system_xml(model),
+                                _header(spec, model))

@@ -38,7 +38,8 @@ Vec3 = tuple[float, float, float]
 THROTTLE_DEMAND = "systems/throttle/demand-norm"
 AP_THROTTLE = "ap/throttle-cmd-norm"
 
-__all__ = ["AP_THROTTLE", "THROTTLE_DEMAND", "PropulsionXml", "g", "location", "propeller_header",
+__all__ = ["AP_THROTTLE", "THROTTLE_DEMAND", "PropulsionXml", "g", "location", "propeller_driven_xml",
+           "propeller_header",
            "propeller_xml", "propulsion_element", "propulsion_xml", "throttle_channel"]
 
 
@@ -50,6 +51,23 @@ class PropulsionXml:
     files: dict[str, str]  # relative path under the aircraft dir -> file text
     system_files: list[str]  # names for <system file="..."/> in the aircraft file
     header_lines: list[str]  # "quantity = value  (formula/source)" for the header comment
+
+
+def propeller_driven_xml(name: str, propeller: PropellerModel, propulsion_element_xml: str, engine_xml: str,
+                         system_xml: str, header_lines: list[str]) -> PropulsionXml:
+    """The files of an aircraft whose engine turns the generated propeller: the kind's engine and
+    power-system files beside the shared propeller file, one system file, and the propeller's
+    header lines before the kind's own."""
+    return PropulsionXml(
+        propulsion_element=propulsion_element_xml,
+        files={
+            f"Engines/{name}_engine.xml": engine_xml,
+            f"Engines/{name}_prop.xml": propeller_xml(name, propeller),
+            f"Systems/{name}_power.xml": system_xml,
+        },
+        system_files=[f"{name}_power"],
+        header_lines=[*propeller_header(propeller), *header_lines],
+    )
 
 
 def g(x: float) -> str:
