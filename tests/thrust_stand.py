@@ -13,8 +13,9 @@ def write_stand(spec: Any, root: Path, px: Any = None) -> None:
     spec's empty mass."""
     if px is None:
         from uavflight.jsbsim_xml.propulsion import propulsion_xml
+        from uavflight.propulsion import build_propulsion
 
-        px = propulsion_xml(spec, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        px = propulsion_xml(spec, build_propulsion(spec), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
     d = root / spec.name
     for rel, text in px.files.items():
         (d / rel).parent.mkdir(parents=True, exist_ok=True)
@@ -67,7 +68,7 @@ def held_stand(root: Path, spec: Any, airspeed_mps: float, altitude_m: float = 0
     fdm["forces/hold-down"] = 1
     assert fdm.run_ic()
     fdm["atmosphere/wind-north-fps"] = -airspeed_mps / FOOT
-    for prop, value in pm.kind_of(spec).start(throttle):
+    for prop, value in pm.build_propulsion(spec).plant.start(throttle):
         fdm[prop] = value
     for _ in range(round(settle_s / dt)):
         fdm.run()

@@ -231,7 +231,7 @@ def cmd_identify(args: argparse.Namespace) -> int:
     else:
         print(f"  static stability: {st.note}")
     c = ident.cruise
-    if math.isfinite(c.tsfc_kg_per_n_s):  # a jet: c_t from fuel flow over thrust
+    if not ident.model.kind.drives_propeller:  # a jet: c_t from fuel flow over thrust
         print(f"  engine at (L/D)max, {c.tas_mps:.1f} m/s, {c.altitude_m:.0f} m: c_t {c.tsfc_kg_per_n_s * u.HOUR:.4f} "
               "kg/(N h)")
     else:
@@ -283,7 +283,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         progress.close()
         validation = _validated(spec, data, outputs.path, written, result, progress)
     _raise_failed_validation(validation)
-    exported = _write_exports(result.flights, spec, result.aircraft_dir, export_to)
+    exported = _write_exports(result.flights, spec, result.propulsion, result.aircraft_dir, export_to)
     if args.json:
         doc = result.to_json()
         if validation is not None:
@@ -391,7 +391,7 @@ def cmd_report(args: argparse.Namespace) -> int:
         validation = _validated(spec, data, outputs.path, paths, result, progress)
     _raise_failed_validation(validation)
     paths = {name: out / path.relative_to(outputs.path) for name, path in paths.items()}
-    exported = _write_exports(result.flights, spec, result.aircraft_dir, export_to)
+    exported = _write_exports(result.flights, spec, result.propulsion, result.aircraft_dir, export_to)
     if args.json:
         doc = result.to_json()
         doc["written"] = {name: str(path) for name, path in paths.items()}
@@ -490,13 +490,13 @@ def jsbsim_command(root: Path, script_name: str) -> str:
     return shlex.join([exe, f"--root={root}", f"--script={script_name}"])
 
 
-def _write_exports(flights: dict, spec, aircraft_root: Path, target: Path | None) -> list[str]:
+def _write_exports(flights: dict, spec, propulsion, aircraft_root: Path, target: Path | None) -> list[str]:
     """The flown flights as plain JSBSim scripts under ``target`` (``--export``), as printed lines."""
     if target is None:
         return []
     from .export import export_flights
 
-    written = export_flights(flights, spec, aircraft_root, target)
+    written = export_flights(flights, spec, propulsion, aircraft_root, target)
     return [f"  exported {e.script_xml} ({e.events} events); run: {jsbsim_command(e.directory, e.script_xml.name)}"
             for e in written]
 
@@ -535,7 +535,8 @@ def _finish_flight(args: argparse.Namespace, r, out: Path | None, ac=None) -> in
 
         written = [str(p) for p in write_histories_csv({r.maneuver: r}, out)]
         lines.append(f"\nwrote {', '.join(written)}")
-    exported = _write_exports({r.maneuver: r}, ac.spec, ac.root, _export_dir(args)) if ac is not None else []
+    exported = (_write_exports({r.maneuver: r}, ac.spec, ac.propulsion, ac.root, _export_dir(args))
+                if ac is not None else [])
     lines += exported
     passed = r.ok and all(c.passed is not False for c in rows)
     doc = _flight_doc(r)

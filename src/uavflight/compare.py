@@ -21,10 +21,11 @@ from scipy.optimize import brentq
 from . import book
 from .aero import drag_rise as aero_drag_rise
 from .atmosphere import isa
+from .companions import companion_of
 from .figures import ceilings_from_rates, peak_of_parabola
 from .model import Aircraft
 from .predict import BookAircraft, BookPrediction, max_level_speed
-from .propulsion import KINDS, build_propulsion
+from .propulsion import KINDS
 from .propulsion.propeller import propeller_lever
 from .results import (
     Ceilings,
@@ -49,7 +50,7 @@ TOL_CLIMB_SPEED = 0.10  # the ROC curve is flat at its top: +-10 % in speed cost
 TOL_CEILING = 0.03  # a 2 % climb-rate error moves the ceiling ~2-3 % where ROC falls linearly
 TOL_LEVEL_SPEED = 0.02  # trim and control-surface drag come on top of the book's polar
 TOL_GLIDE = 0.02  # elevator trim drag and the non-zero path angle (L = W cos gamma)
-# (the cruise rows' tolerances are the propulsion kind's: uavflight.propulsion.piston, .electric)
+# (the cruise rows' tolerances are the propulsion kind's companion's: uavflight.companions.piston, .electric, .jet)
 TOL_SPEC = 0.05  # book with spec constants, where the generated propulsion realises the spec
 SPEC_REALISED = 0.03  # eta within 3 % of the spec: the propeller is at its design point (issue 3)
 
@@ -181,7 +182,7 @@ def compare_climb_curve(ac: Aircraft, book_ac: BookAircraft, curve: ClimbCurve,
                                                        book_ac.oswald_efficiency), t.tas_mps),
             book_ac.weight_takeoff_n))
         spec_roc_at[p.tas_mps] = spec
-        note = (f"{ac.propulsion_kind.climb_note(t, book_ac, h)}; path angle "
+        note = (f"{companion_of(ac.propulsion.kind).climb_note(t, book_ac, h)}; path angle "
                 f"{math.degrees(t.gamma_rad):.2f} deg, alpha {math.degrees(t.alpha_rad):.2f} deg: the wing carries "
                 f"W cos(gamma) - T sin(alpha) = {t.cl_aero / t.cl_weight * math.cos(t.gamma_rad):.4f} W and "
                 f"T cos(alpha) = {math.cos(t.alpha_rad):.4f} T acts along the path, so the as-flown book takes "
@@ -245,7 +246,7 @@ def compare_ceilings(book_ac: BookAircraft, c: Ceilings, curves: list[ClimbCurve
                         spec, book_af, TOL_CEILING,
                         f"{c.message}; the as-flown book interpolates its own maxima the same way. The book "
                         f"with spec constants ({book_ac.propulsion.lapse_source}) "
-                        f"{KINDS[book_ac.propulsion.kind].ceiling_note}"))
+                        f"{companion_of(book_ac.propulsion.kind).ceiling_note}"))
     return out
 
 
@@ -271,7 +272,7 @@ def compare_level_speed(ac: Aircraft, book_ac: BookAircraft, r: LevelSpeed,
         d = book.level_flight_drag(w, t.density_kgm3, v, book_ac.wing_area_m2, book_ac.cd0,
                                    book_ac.aspect_ratio, book_ac.oswald_efficiency) + wave_drag(v)
         # P_A as flown at V_max: T V constant with speed for a propeller (eq. 4.5), T for a jet
-        return ac.propulsion_kind.power_available_as_flown_w(t, v) - d * v
+        return ac.propulsion.power_available_as_flown_w(t.thrust_n, t.tas_mps, t.altitude_m, v) - d * v
 
     try:
         af = brentq(balance, 0.5 * t.tas_mps, 2.0 * t.tas_mps)
@@ -285,7 +286,8 @@ def compare_level_speed(ac: Aircraft, book_ac: BookAircraft, r: LevelSpeed,
                       f"as-flown book the power the rpm limit leaves")
     return [make("maximum level speed", condition, "m/s", r.max_level_speed_mps,
                  spec_vmax, af, TOL_LEVEL_SPEED,
-                 f"{ac.propulsion_kind.level_speed_note(t)}; the generated drag adds elevator trim drag to the "
+                 f"{companion_of(ac.propulsion.kind).level_speed_note(t)}; the generated drag adds elevator trim drag "
+                 f"to the "
                  f"book's polar" + (
                      f"; compressible aerodynamics (wing t/c {a.thickness_ratio:g}, Korn kappa_A {a.korn_factor:g}): "
                      f"at Mach {r.max_level_speed_mps / sound:.3f} Lock's drag rise is "
@@ -303,7 +305,8 @@ def compare_glide(ac: Aircraft, book_ac: BookAircraft, r: FlightResult) -> list[
     af = _glide_as_flown_ratio(book_ac, f)  # the windmilling propeller's drag as flown
     spec = book.max_lift_to_drag(book_ac.aspect_ratio, book_ac.oswald_efficiency, book_ac.cd0)
     prop_drag = -f.thrust_n
-    note = (f"{ac.propulsion_kind.power_off_thruster} drag {prop_drag:.2f} N against airframe drag {f.drag_n:.2f} N: "
+    note = (f"{ac.propulsion.thruster.power_off_thruster} drag {prop_drag:.2f} N against airframe drag "
+            f"{f.drag_n:.2f} N: "
             f"the book's "
             f"(L/D)max has no propeller, the as-flown prediction adds it; C_L flown {cl:.3f}")
     cond = f"power off, {f.tas_mps:.2f} m/s, {f.altitude_mean_m:.0f} m"
@@ -330,7 +333,7 @@ def compare_best_glide(book_ac: BookAircraft, search: GlideSearch) -> list[Compa
     if search.status != "ok":
         return [Comparison("best glide ratio", f"power off, {search.altitude_m:.0f} m", "-", math.nan, None, None,
                            TOL_GLIDE, False, f"the glides did not complete: {search.message}")]
-    power_off = KINDS[book_ac.propulsion.kind].power_off_thruster
+    power_off = KINDS[book_ac.propulsion.kind].thruster.power_off_thruster
     ok = [f for g in search.glides if g.ok and (f := g.figures_of(GlideFigures)) is not None]
     speeds = np.array([f.tas_mps for f in ok])
     af_speed, af_ratio = peak_of_parabola(speeds, np.array([_glide_as_flown_ratio(book_ac, f) for f in ok]))
@@ -365,7 +368,7 @@ def compare_best_glide(book_ac: BookAircraft, search: GlideSearch) -> list[Compa
 
 def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: str) -> list[Comparison]:
     """Range, endurance and the fuel (or energy) of a constant-C_L (or constant-speed) leg: the
-    rows are the propulsion kind's (:meth:`uavflight.propulsion.PropulsionKind.cruise_comparisons`),
+    rows are the propulsion kind's (:meth:`uavflight.companions.Companion.cruise_comparisons`),
     the condition and whether the spec column is checked are the leg's."""
     f = r.figures_of(CruiseFigures)
     if not r.ok or f is None:
@@ -384,8 +387,10 @@ def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: st
                      f"off its design point, with eta {f.propeller_efficiency:.3f} ({_pct(eta_dev)} from the "
                      f"spec's {book_ac.propeller_efficiency:.2f})")
     lever = propeller_lever(ac.spec, cruise=True)
-    if lever and "propeller_rpm" in r.history:  # a constant-speed propeller: say the rpm it was governed at
-        prop = build_propulsion(ac.spec).propeller
+    # a constant-speed propeller (the lever is for nothing else): the rpm it was governed at, against
+    # the generated governor's (a JSBSim model's own propeller has none of uavflight's design)
+    prop = ac.propulsion.thruster.propeller if lever else None
+    if prop is not None and "propeller_rpm" in r.history:
         spec_note += (f". The propeller lever back: governed at {float(np.mean(r.history['propeller_rpm'])):.0f} "
                       f"propeller rpm (the cruise rpm {prop.cruise_governor_rpm:.0f}, against the rated "
                       f"{prop.governor_rpm:.0f})")
@@ -393,12 +398,12 @@ def compare_cruise(ac: Aircraft, book_ac: BookAircraft, r: FlightResult, leg: st
                  row.note, spec_tolerance=row.spec_tolerance) if row.checked else
             Comparison(row.quantity, cond, row.unit, row.simulated, row.book_spec, row.book_as_flown, row.tolerance,
                        None, row.note)
-            for row in ac.propulsion_kind.cruise_comparisons(book_ac, f, spec_tol, spec_note)]
+            for row in companion_of(ac.propulsion.kind).cruise_comparisons(book_ac, f, spec_tol, spec_note)]
 
 
 def compare_cruise_climb(ac: Aircraft, book_ac: BookAircraft, r: FlightResult) -> list[Comparison]:
     """The cruise-climb's rows (eq. 4.17), the kind's
-    (:meth:`uavflight.propulsion.turbojet.Turbojet.cruise_climb_comparisons`)."""
+    (:meth:`uavflight.companions.jet.TurbojetRows.cruise_climb_comparisons`)."""
     f = r.figures_of(CruiseFigures)
     if not r.ok or f is None:
         return [failed_run("cruise-climb range", "cruise-climb", "m", r)]
@@ -407,7 +412,7 @@ def compare_cruise_climb(ac: Aircraft, book_ac: BookAircraft, r: FlightResult) -
             f"C_L {f.cl_mean:.3f}")
     return [make(row.quantity, cond, row.unit, row.simulated, row.book_spec, row.book_as_flown, row.tolerance,
                  row.note, spec_tolerance=row.spec_tolerance)
-            for row in ac.propulsion_kind.cruise_climb_comparisons(book_ac, f, float(h[0]), float(h[-1]))]
+            for row in companion_of(ac.propulsion.kind).cruise_climb_comparisons(book_ac, f, float(h[0]), float(h[-1]))]
 
 
 def compare_climb_leg(book_ac: BookAircraft, r: FlightResult, elevator_cd90_area: float = 0.0) -> list[Comparison]:

@@ -26,9 +26,8 @@ from .fdm import DEFAULT_DT_S, Recorder, Session
 from .jsbsim_xml.script import AllOf, Const, Prop, Test, apply_sets, evaluate
 from .model import Aircraft
 from .plan import AUTOPILOT_OFF, Plan, Program
-from .propulsion import kind_of
+from .propulsion import Propulsion
 from .propulsion.propeller import propeller_lever
-from .propulsion.protocol import PropulsionKind
 from .results import Progress, TimeHistory, TrimResult
 
 EARTH_ROTATION_RADPS = 7.292115e-5  # WGS84 [rad/s]
@@ -80,7 +79,7 @@ def _trim_snapshot(sess: Session, ac: Aircraft, gamma_rad: float) -> TrimResult:
     lift = sess[p.LIFT_LBS] * u.POUND_FORCE
     drag = sess[p.DRAG_LBS] * u.POUND_FORCE
     g = _effective_gravity(sess[p.GRAVITY_FPS2] * u.FOOT, TEST_LATITUDE_RAD, alt)
-    fuel_flow = kind_of(ac.spec).fuel_flow_property
+    fuel_flow = ac.propulsion.store.fuel_flow_property
     return TrimResult(
         success=True, status="ok", message="trimmed", altitude_m=alt, tas_mps=v, gamma_rad=gamma_rad,
         alpha_rad=alpha, theta_rad=sess[p.THETA_RAD], throttle=sess[p.THROTTLE_POS],
@@ -138,8 +137,8 @@ def trimmed_session(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: 
         starts from a converged trim or from rest (after a failed trim far from this condition
         the engine's steady state would start from a propeller windmilling at 7,000 rpm, say).
     electric_spinup_s
-        For a motor that starts at rest (the kind's ``spinup_s`` > 0: FGElectric), how long it
-        runs at the condition before the trim [s]; at least one step. None: the kind's
+        For a motor that starts at rest (the plant's ``spinup_s`` > 0: FGElectric), how long it
+        runs at the condition before the trim [s]; at least one step. None: the plant's
         ``spinup_s``, and only while the propeller is at rest (a session's propeller keeps its rpm
         through ``run_ic``); a number: always (a plan's first trim, a mid-flight trim's one step,
         which an exported script repeats).
@@ -153,7 +152,7 @@ def trimmed_session(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: 
         The session and the :class:`~uavflight.results.TrimResult` (``success`` False with the
         diagnosis when the condition cannot be trimmed).
     """
-    kind = kind_of(ac.spec)
+    plant, store = ac.propulsion.plant, ac.propulsion.store
     sess = session if session is not None else open_session(ac, dt_s)
     if sess.last_trim_failed:
         sess.reset()
@@ -165,14 +164,14 @@ def trimmed_session(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: 
     sess.set_initial_conditions(altitude_m, tas_mps, gamma_rad, heading_rad=HEADING_RAD,
                                 latitude_rad=TEST_LATITUDE_RAD)
     sess.run_ic()
-    _apply(sess, kind.start(throttle_guess))  # after run_ic, which re-initialises the engines
+    _apply(sess, plant.start(throttle_guess))  # after run_ic, which re-initialises the engines
     _apply(sess, propeller_lever(ac.spec, cruise_rpm))
-    _apply(sess, kind.hold_counters(True))
+    _apply(sess, store.hold_counters(True))
     # a motor that starts at rest (FGElectric has no starter); a propeller already turning (a
     # session's earlier trim or flight: run_ic keeps its rpm) needs no spin-up
     turning = sess.has(p.PROPELLER_RPM) and sess[p.PROPELLER_RPM] > 1.0
-    if kind.spinup_s > 0 and (electric_spinup_s is not None or not turning):
-        sess.run_steps(max(1, round((kind.spinup_s if electric_spinup_s is None else electric_spinup_s) / sess.dt_s)))
+    if plant.spinup_s > 0 and (electric_spinup_s is not None or not turning):
+        sess.run_steps(max(1, round((plant.spinup_s if electric_spinup_s is None else electric_spinup_s) / sess.dt_s)))
         sess.set_initial_conditions(altitude_m, tas_mps, gamma_rad, heading_rad=HEADING_RAD,
                                     latitude_rad=TEST_LATITUDE_RAD)
         sess.run_ic()
@@ -185,11 +184,11 @@ def trimmed_session(ac: Aircraft, altitude_m: float, tas_mps: float, gamma_rad: 
         status, message = _diagnose(ac, altitude_m, tas_mps, gamma_rad, attempt.untrimmable_axes, weight_n)
         result = TrimResult(success=False, status=status, message=message, altitude_m=altitude_m,
                             tas_mps=tas_mps, gamma_rad=gamma_rad, weight_n=weight_n)
-    _apply(sess, kind.hold_counters(False))
-    if kind.reset_counters_prop is not None:
-        sess[kind.reset_counters_prop] = 1.0
+    _apply(sess, store.hold_counters(False))
+    if store.reset_counters_prop is not None:
+        sess[store.reset_counters_prop] = 1.0
         sess.run()
-        sess[kind.reset_counters_prop] = 0.0
+        sess[store.reset_counters_prop] = 0.0
     return sess, result
 
 
@@ -295,19 +294,20 @@ def _not_flown(prog: Program, why: str) -> FlownProgram:
 class _Executor:
     def __init__(self, plan: Plan, ac: Aircraft, progress: Progress | None):
         self.plan, self.ac, self.progress = plan, ac, progress
-        self.kind: PropulsionKind = kind_of(ac.spec)
+        self.propulsion: Propulsion = ac.propulsion
         self.alpha_limit = ac.aero.alpha_stall_rad + STALLED_PAST_RAD
 
     def fly(self) -> FlownPlan:
-        plan, ac, kind = self.plan, self.ac, self.kind
+        plan, ac, propulsion = self.plan, self.ac, self.propulsion
+        store = propulsion.store
         init = plan.initial
         sess, first = trimmed_session(ac, init.altitude_m, init.tas_mps, init.gamma_rad, plan.dt_s,
-                                      electric_spinup_s=kind.spinup_s, cruise_rpm=init.cruise_rpm)
+                                      electric_spinup_s=propulsion.plant.spinup_s, cruise_rpm=init.cruise_rpm)
         if not first.success:
             why = f"the initial trim failed: {first.message}"
             return FlownPlan(plan, first, tuple(_not_flown(pr, why) for pr in plan.programs))
         props = _Properties(sess)
-        channels = (*p.STANDARD_CHANNELS, *kind.channels)
+        channels = (*p.STANDARD_CHANNELS, *propulsion.channels)
         n_sample = max(1, round(plan.sample_s / sess.dt_s))
         flown: list[FlownProgram] = []
         stopped: str | None = None
@@ -317,16 +317,16 @@ class _Executor:
                 continue
             prog_trim = None
             if prog.trim is not None:
-                saved = sess[kind.counter_prop] if kind.counter_prop is not None else None
-                # a kind with more counters than one (a catalogue pack's charge and losses) restores them all
-                saved_more = {q: sess[q] for q in getattr(kind, "more_counter_props", ())}
+                saved = sess[store.counter_prop] if store.counter_prop is not None else None
+                # a store with more counters than one (a catalogue pack's charge and losses) restores them all
+                saved_more = {q: sess[q] for q in store.more_counter_props}
                 h_m = evaluate(prog.trim.altitude_ft, props.get) * u.FOOT
                 v = evaluate(prog.trim.vt_fps, props.get) * u.FOOT
                 apply_sets(AUTOPILOT_OFF, props.get, props.put)  # the trim sees what the first one saw
                 sess, prog_trim = trimmed_session(ac, h_m, v, prog.trim.gamma_rad, plan.dt_s, session=sess,
                                                   electric_spinup_s=0.0)
                 if saved is not None:  # the trim resets the counter; the energy has not come back
-                    sess[kind.counter_prop] = saved
+                    sess[store.counter_prop] = saved
                 for q, value in saved_more.items():
                     sess[q] = value
                 if not prog_trim.success:

@@ -34,9 +34,8 @@ from .jsbsim_xml.script import (
 )
 from .outputs import atomic_write_text
 from .plan import AUTOPILOT_OFF, ENERGY_SAVED, LOCAL_PROPERTIES, PHASE_PROP, STAGE_END_S, Plan, as_sets, k, timer
-from .propulsion import kind_of
+from .propulsion import Propulsion
 from .propulsion.propeller import propeller_lever
-from .propulsion.protocol import PropulsionKind
 from .results import FlightResult
 from .spec import AircraftSpec
 
@@ -53,18 +52,19 @@ class ExportedScript:
     events: int
 
 
-def _start(kind: PropulsionKind, lever: tuple[tuple[str, float], ...] = ()) -> list[Set]:
+def _start(propulsion: Propulsion, lever: tuple[tuple[str, float], ...] = ()) -> list[Set]:
     """As every trim starts the engine after run_ic (RunIC re-initialises the engines), with trim's
     throttle guess and the trim's propeller lever (``lever``), and holds the energy counter
     through the trim."""
-    return [*as_sets(kind.start(THROTTLE_GUESS)), *as_sets(lever), *as_sets(kind.hold_counters(True))]
+    return [*as_sets(propulsion.plant.start(THROTTLE_GUESS)), *as_sets(lever),
+            *as_sets(propulsion.store.hold_counters(True))]
 
 
 def _ic(altitude_ft, vt_fps, gamma_rad: float) -> list[Set]:
     return p.initial_condition_sets(altitude_ft, vt_fps, gamma_rad, HEADING_RAD, TERRAIN_MARGIN_M, TEST_LATITUDE_RAD)
 
 
-def plan_events(plan: Plan, kind: PropulsionKind, spec: AircraftSpec | None = None
+def plan_events(plan: Plan, propulsion: Propulsion, spec: AircraftSpec | None = None
                 ) -> tuple[list[Event], dict[str, float]]:
     """The plan as JSBSim events, and the script-local properties they use (``spec`` given: with
     its propeller lever at every trim, as the executor sets it)."""
@@ -72,7 +72,8 @@ def plan_events(plan: Plan, kind: PropulsionKind, spec: AircraftSpec | None = No
     init = plan.initial
     phase = 0
     events: list[Event] = []
-    reset = kind.reset_counters_prop
+    reset = propulsion.store.reset_counters_prop
+    spinup_s = propulsion.plant.spinup_s
     reset_done = [Test(reset, "eq", k(0))] if reset is not None else []
 
     def at(n: int) -> Test:
@@ -84,29 +85,30 @@ def plan_events(plan: Plan, kind: PropulsionKind, spec: AircraftSpec | None = No
     trim_now = [Set(p.DO_SIMPLE_TRIM, k(1))]
     first_lever = propeller_lever(spec, plan.initial.cruise_rpm) if spec is not None else ()
     lever = propeller_lever(spec) if spec is not None else ()
-    after_trim = [*as_sets(kind.hold_counters(False)), *([Set(reset, k(1))] if reset is not None else [])]
+    after_trim = [*as_sets(propulsion.store.hold_counters(False)), *([Set(reset, k(1))] if reset is not None else [])]
     ic = _ic(p.altitude_ft(init.altitude_m), p.tas_fps(init.tas_mps), init.gamma_rad)
-    if kind.spinup_s > 0:
+    if spinup_s > 0:
         # a motor that starts at rest spins up at the initial condition, then trim re-initialises there
-        n = max(1, round(kind.spinup_s / dt))
-        events.append(Event("start and spin up", (at(0),), (*ic, *_start(kind, first_lever), to(1)),
+        n = max(1, round(spinup_s / dt))
+        events.append(Event("start and spin up", (at(0),), (*ic, *_start(propulsion, first_lever), to(1)),
                             f"initial condition, throttle {THROTTLE_GUESS:g} for {n} steps"))
         events.append(Event("initial trim", (at(1), Test(p.SIM_TIME_S, "ge", k((n + 1) * dt - 0.5 * dt))),
                             (*trim_now, *after_trim, to(2)), "trim at the initial condition"))
         phase = 2
     else:
-        events.append(Event("start and initial trim", (at(0),), (*ic, *_start(kind, first_lever), *trim_now, to(1)),
+        events.append(Event("start and initial trim", (at(0),),
+                            (*ic, *_start(propulsion, first_lever), *trim_now, to(1)),
                             "initial condition, engine started, trim"))
         phase = 1
     extra = list(reset_done)
     restore: list[Set] = []
-    counter = kind.counter_prop
+    counter = propulsion.store.counter_prop
     for prog in plan.programs:
         if prog.trim is not None:
             tr = prog.trim
             saved = [Set(ENERGY_SAVED, Prop(counter))] if counter is not None else []
-            sets = [*saved, *_ic(tr.altitude_ft, tr.vt_fps, tr.gamma_rad), *AUTOPILOT_OFF, *_start(kind, lever)]
-            if kind.spinup_s > 0:  # one step of spin-up first, as the executor's mid-flight trim: the trim waits a step
+            sets = [*saved, *_ic(tr.altitude_ft, tr.vt_fps, tr.gamma_rad), *AUTOPILOT_OFF, *_start(propulsion, lever)]
+            if spinup_s > 0:  # one step of spin-up first, as the executor's mid-flight trim: the trim waits a step
                 # (at the script's step, where the executor trims at TRIM_DT_S or finer: the same
                 # trim on the bundled aircraft, tests/integration/test_export_maneuvers.py)
                 events.append(Event(f"{prog.name}: trim conditions", (at(phase), *extra),
@@ -144,8 +146,8 @@ def _copy_aircraft(name: str, aircraft_root: Path, out: Path) -> None:
         shutil.copytree(Path(aircraft_root) / name, target / name, dirs_exist_ok=True)
 
 
-def export_plan(plan: Plan, spec: AircraftSpec, aircraft_root: str | Path, out_dir: str | Path,
-                description: str) -> ExportedScript:
+def export_plan(plan: Plan, spec: AircraftSpec, propulsion: Propulsion, aircraft_root: str | Path,
+                out_dir: str | Path, description: str) -> ExportedScript:
     """Write ``plan`` as a plain JSBSim run rooted at ``out_dir``: ``<plan name>.xml`` (the
     ``<runscript>``), the aircraft generated under ``aircraft_root`` (copied to
     ``out_dir/aircraft/<model>/`` when it is elsewhere) with the initialisation file
@@ -158,20 +160,20 @@ def export_plan(plan: Plan, spec: AircraftSpec, aircraft_root: str | Path, out_d
     """
     out = Path(out_dir).resolve()
     _copy_aircraft(spec.name, Path(aircraft_root).resolve(), out)
-    kind = kind_of(spec)
-    events, local = plan_events(plan, kind, spec)
+    events, local = plan_events(plan, propulsion, spec)
     model, name, init = spec.name, plan.name, plan.initial
     init_name = f"{name}-init"
     init_path = atomic_write_text(out / "aircraft" / model / f"{init_name}.xml", initialization_xml(
         init_name, init.altitude_m / u.FOOT, init.tas_mps / u.FOOT, init.gamma_rad, TEST_LATITUDE_RAD, 0.0,
         HEADING_RAD, p.terrain_below_m(init.altitude_m, TERRAIN_MARGIN_M) / u.FOOT,
-        engines_running=kind.starts_running))
+        engines_running=propulsion.plant.starts_running))
     sess = Session(out / "aircraft", model, plan.dt_s)  # which recorded properties this model has
     # JSBSim binds <output> properties before it declares the script's own, so those cannot be logged
-    props = tuple(c.prop for c in (*p.STANDARD_CHANNELS, *kind.channels) if sess.has(c.prop))
+    props = tuple(c.prop for c in (*p.STANDARD_CHANNELS, *propulsion.channels) if sess.has(c.prop))
     csv_name = f"{name}.csv"
     dt = plan.dt_s
-    spinup = (max(1, round(kind.spinup_s / dt)) + 2) * dt if kind.spinup_s > 0 else 0.0
+    spinup_s = propulsion.plant.spinup_s
+    spinup = (max(1, round(spinup_s / dt)) + 2) * dt if spinup_s > 0 else 0.0
     end_s = spinup + sum(pr.duration_limit_s + (3 * dt if pr.trim else 0.0) for pr in plan.programs) + 60.0
     segs = "\n".join(f"  {pr.index + 1}: {pr.kind} {pr.name!r}" for pr in plan.programs)
     run_it = (f"{description} as a plain JSBSim run; JSBSim's root is this script's directory. From it:\n"
@@ -193,15 +195,15 @@ def export_plan(plan: Plan, spec: AircraftSpec, aircraft_root: str | Path, out_d
                           len(events))
 
 
-def export_flights(flights: Mapping[str, FlightResult], spec: AircraftSpec, aircraft_root: str | Path,
-                   out_dir: str | Path) -> list[ExportedScript]:
+def export_flights(flights: Mapping[str, FlightResult], spec: AircraftSpec, propulsion: Propulsion,
+                   aircraft_root: str | Path, out_dir: str | Path) -> list[ExportedScript]:
     """Every flight that was flown from a plan (the main job's climb, cruise, loiter, glide and
     stall) as a plain JSBSim script in ``out_dir``, all sharing one copy of the aircraft."""
     written = []
     for key, flight in flights.items():
         if flight.plan is None or not len(flight.history):  # not flown (a loiter that is the cruise)
             continue
-        written.append(export_plan(flight.plan, spec, aircraft_root, out_dir,
+        written.append(export_plan(flight.plan, spec, propulsion, aircraft_root, out_dir,
                                    f"uavflight's {key} of {spec.name!r} ({flight.message})"))
     return written
 

@@ -15,7 +15,7 @@ from . import book
 from . import units as u
 from .atmosphere import equivalent_airspeed
 from .model import Aircraft
-from .propulsion.protocol import PropulsionKind
+from .propulsion.parts import EnergyStore
 from .results import Ceilings, ClimbFigures, CruiseFigures, GlideFigures, StallFigures, TimeHistory
 
 CEILING_LIMIT_M = 20000.0  # the ISA on both sides is modelled to 20 km [m]
@@ -92,7 +92,7 @@ def cruise_figures(ac: Aircraft, h: TimeHistory) -> CruiseFigures:
 
     eta = int(T V) / int(P_e); the fuel or energy used, its constant (c = fuel weight / int(P_e),
     eq. 4.7 integrated) and the mean L/D are the propulsion kind's
-    (:meth:`uavflight.propulsion.PropulsionKind.cruise_energy_figures`).
+    (:meth:`uavflight.propulsion.parts.Propulsion.cruise_energy_figures`).
     """
     t = h["time_s"] - h["time_s"][0]
     v = h["tas_mps"]
@@ -111,6 +111,7 @@ def cruise_figures(ac: Aircraft, h: TimeHistory) -> CruiseFigures:
     lift_to_drag = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
     # the energy part is the propulsion kind's: fuel and c, or battery energy (the L/D average too,
     # since the weighting that makes the book's range exact depends on whether the weight falls)
+    energy, weighted_lift_to_drag = ac.propulsion.cruise_energy_figures(h, t, shaft_energy, lift_to_drag)
     return CruiseFigures(
         range_m=air_distance,
         ground_distance_m=float(h["distance_m"][-1] - h["distance_m"][0]),
@@ -131,7 +132,7 @@ def cruise_figures(ac: Aircraft, h: TimeHistory) -> CruiseFigures:
         density_kgm3=float(np.mean(h["density_kgm3"])),
         cl_mean=float(np.mean(h["lift_n"] / (h["qbar_pa"] * ac.spec.wing.area_m2))),
         advance_ratio_mean=float(np.mean(h["advance_ratio"])) if "advance_ratio" in h else math.nan,
-        **ac.propulsion_kind.cruise_energy_figures(h, t, shaft_energy, lift_to_drag),
+        energy=energy, lift_to_drag=weighted_lift_to_drag,
     )
 
 
@@ -193,7 +194,7 @@ def stall_figures(ac: Aircraft, h: TimeHistory) -> StallFigures | None:
 
 
 def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, tas_mps: float,
-                  kind: PropulsionKind) -> ClimbFigures | None:
+                  store: EnergyStore) -> ClimbFigures | None:
     """A climb to altitude's figures: the time to climb, interpolated to the target between the
     samples either side of it (or to the end of the run, short of it), and the energy used up to
     there [SI]; None for fewer than two samples."""
@@ -207,9 +208,9 @@ def climb_figures(h: TimeHistory, from_altitude_m: float, to_altitude_m: float, 
     to_target = TimeHistory({name: values[: j + 1] for name, values in h.channels.items()})
     return ClimbFigures(time_to_climb_s=t_climb, from_altitude_m=from_altitude_m,
                         to_altitude_m=float(min(to_altitude_m, alt[j])), tas_mps=tas_mps,
-                        **kind.energy_figures(to_target),  # fuel or battery energy, up to the target
-                        # a catalogue motor's time at its limits (a kind without limits has no such hook)
-                        **getattr(kind, "climb_limit_figures", lambda _h: {})(to_target))
+                        **store.energy_figures(to_target),  # fuel or battery energy, up to the target
+                        # a catalogue motor's time at its limits (nothing for a store without limits)
+                        **store.climb_limit_figures(to_target))
 
 
 def glide_figures(h: TimeHistory, ratio_not_gliding: float = math.nan) -> GlideFigures | None:

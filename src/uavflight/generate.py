@@ -26,6 +26,7 @@ from .aero import AeroModel, build_aero_model
 from .errors import GenerationError
 from .geometry import Geometry, build_geometry
 from .jsbsim_xml.airframe import aircraft_xml
+from .propulsion import Propulsion, build_propulsion
 from .spec import NAME_PATTERN, AircraftSpec
 
 log = logging.getLogger(__name__)
@@ -45,6 +46,7 @@ class GeneratedAircraft:
     xml_path: Path
     aero: AeroModel
     geometry: Geometry
+    propulsion: Propulsion
     notes: tuple[str, ...]
     powered: bool
     files: tuple[Path, ...]  # every file written, absolute
@@ -93,7 +95,9 @@ def generate_aircraft(
     propulsion
         ``True``: the installed propulsion writer (none installed: an unpowered glider, with a
         note). ``False``/``None``: a glider. A callable with ``propulsion_xml``'s signature:
-        that instead (tests use this).
+        that instead (tests use this). The propulsion is designed and composed once, here
+        (:func:`uavflight.propulsion.build_propulsion`), placed by the geometry (the gear clears
+        its thruster) and written by its writer.
     autopilot
         Include ``Systems/autopilot.xml`` when the autopilot writer is installed.
 
@@ -107,7 +111,8 @@ def generate_aircraft(
         raise GenerationError(f"aircraft name {spec.name!r} cannot be a directory name")
     out_dir = Path(out_dir).resolve()
     aero = build_aero_model(spec)
-    geometry = build_geometry(spec, aero.cg_fraction_mac)
+    built = build_propulsion(spec)
+    geometry = build_geometry(spec, aero.cg_fraction_mac, built.thruster.radius_m)
     notes: list[str] = []
 
     factory: PropulsionFactory | None
@@ -124,7 +129,7 @@ def generate_aircraft(
     header: list[str] = []
     element: str | None = None
     if factory is not None:
-        px = factory(spec, geometry.engine_location_m, geometry.thrust_location_m, geometry.tank_location_m)
+        px = factory(spec, built, geometry.thrust_location_m, geometry.tank_location_m)
         element = px.propulsion_element
         files.update(px.files)
         system_files += list(px.system_files)
@@ -132,7 +137,7 @@ def generate_aircraft(
 
     if autopilot and _module_available("uavflight.jsbsim_xml.autopilot"):
         ap = importlib.import_module("uavflight.jsbsim_xml.autopilot")
-        files["Systems/autopilot.xml"] = ap.autopilot_system_xml(spec, aero, geometry)
+        files["Systems/autopilot.xml"] = ap.autopilot_system_xml(spec, aero, geometry, built)
         system_files.append("autopilot")
 
     name = spec.name
@@ -171,6 +176,6 @@ def generate_aircraft(
     log.info("generated %s in %s (%d files)", name, target, len(written))
     return GeneratedAircraft(
         root_dir=out_dir, model_name=name, xml_path=target / f"{name}.xml", aero=aero,
-        geometry=geometry, notes=tuple([*aero.notes, *notes]), powered=element is not None,
+        geometry=geometry, propulsion=built, notes=tuple([*aero.notes, *notes]), powered=element is not None,
         files=written,
     )

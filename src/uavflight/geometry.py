@@ -214,7 +214,7 @@ def roskam_inertias(mass_kg: float, span_m: float, length_m: float) -> tuple[flo
     return ixx, iyy, izz
 
 
-def build_geometry(spec: AircraftSpec, cg_fraction_mac: float) -> Geometry:
+def build_geometry(spec: AircraftSpec, cg_fraction_mac: float, thruster_radius_m: float) -> Geometry:
     """Place the CG, masses, engine, tank and landing gear.
 
     Empty mass, payload and fuel all sit at the CG, so the CG does not move as fuel burns and the
@@ -234,6 +234,9 @@ def build_geometry(spec: AircraftSpec, cg_fraction_mac: float) -> Geometry:
         A validated aircraft spec.
     cg_fraction_mac
         CG position aft of the MAC leading edge [MAC] (from :func:`uavflight.aero.build_aero_model`).
+    thruster_radius_m
+        What the gear must clear below the thrust line: the propeller's radius, 0 for a nozzle
+        (the built propulsion's ``thruster.radius_m``) [m].
 
     Returns
     -------
@@ -263,9 +266,7 @@ def build_geometry(spec: AircraftSpec, cg_fraction_mac: float) -> Geometry:
 
     # Tractor propeller at the nose (a jet's thrust acts on the same line), on the thrust line
     # through the CG (no thrust pitching moment); the gear clears the propeller, if there is one.
-    from .propulsion import kind_of
-
-    r_prop = kind_of(spec).thruster_radius_m(spec)
+    r_prop = thruster_radius_m  # the propulsion's thruster: a propeller's radius, 0 for a nozzle
     thrust: Point = (-0.05 * lay.fuselage_length_m, 0.0, 0.0)
     engine: Point = (0.05 * lay.fuselage_length_m, 0.0, 0.0)
 

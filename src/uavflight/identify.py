@@ -54,7 +54,7 @@ from .jsbsim_xml.foreign import (
 )
 from .model import Aircraft
 from .properties import cg_x_m, pointmasses, set_pointmass_x_m
-from .propulsion import kind_of
+from .propulsion import build_foreign_propulsion
 from .propulsion.propeller import SPEED_OF_SOUND_SEA_LEVEL, TIP_MACH_LIMIT
 from .results import TrimResult
 from .spec import AircraftSpec, parse_spec
@@ -274,13 +274,13 @@ def _spec_dict(fm: ForeignModel, *, cd0: float, e: float, cl_alpha: float, alpha
     propeller = {"diameter_m": diameter_m, "efficiency": min(max(eta, 0.05), 0.95)}
     if design_speed_mps is not None:
         propeller["design_speed_mps"] = design_speed_mps
-    prop = {"type": "piston", "max_power_w": power_w, "sfc_kg_per_kwh": sfc_kg_per_kwh, "propeller": propeller}
+    prop = {"type": fm.kind.name, "max_power_w": power_w, "sfc_kg_per_kwh": sfc_kg_per_kwh, "propeller": propeller}
     if rpm > 0:
         prop["rated_rpm"] = rpm
     if gear != 1.0:
         prop["gear_ratio"] = gear
     if jet is not None:  # a turbine model's section (uavflight.spec.turbojet) in place of the piston's
-        prop = {"type": "turbojet", **jet}
+        prop = {"type": fm.kind.name, **jet}
     mass = {"empty_kg": fm.empty_mass_kg, "payload_kg": fm.payload_kg, "fuel_kg": fm.fuel_kg}
     if min(fm.ixx_kgm2, fm.iyy_kgm2, fm.izz_kgm2) > 0:
         mass.update(ixx_kgm2=fm.ixx_kgm2, iyy_kgm2=fm.iyy_kgm2, izz_kgm2=fm.izz_kgm2)
@@ -306,7 +306,7 @@ def _fuselage_length(fm: ForeignModel) -> float:
 
 
 def _engine_figures(fm: ForeignModel) -> tuple[float, float, float, float]:
-    if fm.kind == "turbojet":  # no shaft and no propeller: placeholders the jet's section replaces
+    if not fm.kind.drives_propeller:  # no shaft and no propeller: placeholders the jet's section replaces
         return 0.0, 0.0, 1.0, 0.0
     power = sum(e.max_power_w for e in fm.engines)
     e0 = fm.engines[0]
@@ -350,10 +350,10 @@ def provisional_spec(fm: ForeignModel) -> AircraftSpec:
                                   cl_max_section=pv["cl_max"], power_w=power, rpm=rpm, gear=gear,
                                   diameter_m=diameter, sfc_kg_per_kwh=0.3, eta=0.8, design_speed_mps=None,
                                   jet=_jet_section(fm, _PROVISIONAL_TSFC_KG_PER_N_H)), fm)
-        if fm.kind != "turbojet":
+        if fm.kind.drives_propeller:
             return spec
         try:  # the jet's book V_max must stay below the Mach its incompressible model holds to
-            kind_of(spec).build(spec)
+            build_foreign_propulsion(spec)
             return spec
         except SpecError:
             continue
@@ -373,7 +373,7 @@ def _jet_section(fm: ForeignModel, tsfc_kg_per_n_h: float, lapse: float | None =
     """A turbine model's ``propulsion:`` keys: one engine's ``<milthrust>`` (FGTurbine's sea-level
     static dry thrust; the spec's ``static_thrust_n`` is per engine), their number, c_t, and the
     lapse exponent where identified."""
-    if fm.kind != "turbojet":
+    if fm.kind.drives_propeller:
         return None
     section = {"static_thrust_n": sum(e.mil_thrust_n for e in fm.engines) / len(fm.engines),
                "tsfc_kg_per_n_h": tsfc_kg_per_n_h, "engines": len(fm.engines)}
@@ -413,9 +413,10 @@ def provisional_aircraft(model: str, out_root: str | Path, jsbsim_root: str | Pa
         aero = build_aero_model(spec)
     except GenerationError as exc:
         raise ForeignModelError(f"{fm.xml_path}: its metrics make no book model uavflight can build: {exc}") from None
-    geometry = build_geometry(spec, aero.cg_fraction_mac)
-    root = write_wrapper(fm, out_root, autopilot_system_xml(spec, aero, geometry))
-    ac = Aircraft(spec=spec, root=root, aero=aero, geometry=geometry)
+    propulsion = build_foreign_propulsion(spec)
+    geometry = build_geometry(spec, aero.cg_fraction_mac, propulsion.thruster.radius_m)
+    root = write_wrapper(fm, out_root, autopilot_system_xml(spec, aero, geometry, propulsion))
+    ac = Aircraft(spec=spec, root=root, aero=aero, geometry=geometry, propulsion=propulsion)
     _, linearised = design_autopilot(ac, model=fm)
     return fm, ac, linearised
 
@@ -581,7 +582,10 @@ def _stall_cl_max(fm: ForeignModel, root: Path, spec_raw, cl_max_trim: float, cl
 def foreign_aircraft(spec: AircraftSpec, root: str | Path) -> Aircraft:
     """The wrapper under ``root`` flown with ``spec`` as its book side."""
     aero = build_aero_model(spec)
-    return Aircraft(spec=spec, root=Path(root), aero=aero, geometry=build_geometry(spec, aero.cg_fraction_mac))
+    propulsion = build_foreign_propulsion(spec)
+    return Aircraft(spec=spec, root=Path(root), aero=aero,
+                    geometry=build_geometry(spec, aero.cg_fraction_mac, propulsion.thruster.radius_m),
+                    propulsion=propulsion)
 
 
 def identify(model: str, out_root: str | Path, jsbsim_root: str | Path | None = None,
@@ -602,7 +606,7 @@ def identify(model: str, out_root: str | Path, jsbsim_root: str | Path | None = 
     cls = np.array([t.cl_aero for t in trims])
     slope, intercept = np.polyfit(alphas, cls, 1)
     alpha0 = -intercept / slope
-    jet = fm.kind == "turbojet"
+    jet = not fm.kind.drives_propeller
     if jet:  # c_t = fuel flow over thrust (eq. 4.8's c_t x T, in mass)
         engine = tuple(EnginePoint(t.altitude_m, t.tas_mps, math.nan, math.nan, math.nan, math.nan,
                                    tsfc_kg_per_n_s=t.fuel_flow_kgps / t.thrust_n) for t in trims if t.thrust_n > 0)
@@ -646,7 +650,7 @@ def identify(model: str, out_root: str | Path, jsbsim_root: str | Path | None = 
         notes.append(f"loaded to {fm.empty_mass_kg + fm.payload_kg + fm.fuel_kg:.1f} kg by a {fm.ballast_kg:.1f} kg "
                      "ballast at the empty CG (in the payload)")
     if len(fm.engines) > 1:
-        summed = "static thrust" if fm.kind == "turbojet" else "power"
+        summed = "power" if fm.kind.drives_propeller else "static thrust"
         notes.append(f"{len(fm.engines)} engines: the spec's {summed} is their sum, driven by one throttle")
     cl_max_trim = float(max(cls))
 

@@ -52,7 +52,6 @@ from .plan import (
     time_is_up,
     timer,
 )
-from .propulsion import kind_of
 from .propulsion.propeller import propeller_lever
 from .results import (
     Ceilings,
@@ -254,7 +253,7 @@ def climb_curve(ac: Aircraft, altitude_m: float, speeds_mps: np.ndarray | None =
     sess = open_session(ac, dt_s)
     vs = ac.stall_speed_mps(altitude_m)
     if speeds_mps is None:  # the kind's span: a jet's best climb is far faster than a propeller's
-        lo, hi = kind_of(ac.spec).climb_speed_factors
+        lo, hi = ac.propulsion.thruster.climb_speed_factors
         speeds_mps = np.linspace(lo * vs, hi * vs, 8)
     points = [steady_climb(ac, altitude_m, float(v), session=sess) for v in speeds_mps]
     good = [p for p in points if p.status == "ok"]
@@ -304,7 +303,7 @@ def max_level_speed(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S,
     cl_ld = math.sqrt(ac.aero.cd0 / ac.aero.k_induced)
     lo = max(ac.speed_for_cl_mps(min(cl_ld, 0.8 * ac.aero.cl_max), altitude_m), 1.2 * vs)
     cache: dict[float, TrimResult] = {}
-    overspeed_rpm = kind_of(ac.spec).overspeed_rpm(ac.spec)  # OVERSPEED_FACTOR x rated rpm; None for a jet
+    overspeed_rpm = ac.propulsion.thruster.overspeed_rpm  # OVERSPEED_FACTOR x rated rpm; None for a jet
     overspeeds: list[float] = []  # speeds whose level trim turns the propeller past overspeed_rpm
 
     def excess(v: float) -> float | None:
@@ -476,12 +475,11 @@ def climb_plan(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_m
     """Full throttle from a steady climb trimmed at ``gamma_rad``, airspeed held with elevator, to
     ``to_altitude_m``; ends short of it where the climb rate falls below 25 ft/min, or when the
     usable fuel or battery energy is gone (``energy_out``, not a descent to the ground after)."""
-    kind = kind_of(ac.spec)
     sets = [Set(p.THROTTLE_CMD, k(1)), *_engage(PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=tas_mps), timer(max_time_s, dt_s)]
     ends = (EndTest("ok", p.altitude_at_least(to_altitude_m), f"reached {to_altitude_m:.0f} m"),
             EndTest("ceiling", AllOf((p.altitude_above(from_altitude_m + CLIMB_CEILING_AFTER_M),
                                       p.climb_rate_below(CLIMB_CEILING_RATE_MPS))), "ceiling"),
-            EndTest("energy_out", condition(*kind.energy_out(ac.spec)), "energy_out"),
+            EndTest("energy_out", condition(*ac.propulsion.store.energy_out()), "energy_out"),
             time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
     return _plan("climb", from_altitude_m, tas_mps, gamma_rad, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s)
 
@@ -492,10 +490,9 @@ def cruise_plan(ac: Aircraft, altitude_m: float, tas_mps: float, cl: float | Non
     constant ``cl`` at the current weight when given), until the usable energy less the reserve
     is gone. A constant-speed propeller flies it at its cruise rpm, trimmed and flown (the lever
     back, :func:`uavflight.propulsion.propeller.propeller_lever`)."""
-    kind = kind_of(ac.spec)
     sets = [*_engage(PITCH_ALTITUDE, THROTTLE_AIRSPEED, altitude_m=altitude_m, tas_mps=tas_mps, cl=cl),
             *as_sets(propeller_lever(ac.spec, cruise=True)), timer(max_time_s, dt_s)]
-    ends = (EndTest("ok", condition(*kind.reserve_reached(ac.spec, reserve_fraction)), "ok"),
+    ends = (EndTest("ok", condition(*ac.propulsion.store.reserve_reached(reserve_fraction)), "ok"),
             time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
     return _plan(name, altitude_m, tas_mps, 0.0, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s,
                  cruise_rpm=True)
@@ -512,12 +509,11 @@ def cruise_climb_plan(ac: Aircraft, altitude_m: float, tas_mps: float, reserve_f
     (T / W then stays constant), but with a time constant W / (V d(D - T)/dh) of about an hour for
     the bundled target drone, as long as its whole flight: the autopilot flies the climb instead.
     """
-    kind = kind_of(ac.spec)
     sets = [Set(p.AP_CRUISE_CLIMB_SIGMA_REF, Prop(p.SIGMA)), Set(p.AP_CRUISE_CLIMB_WEIGHT_REF_LBS, Prop(p.WEIGHT_LBS)),
             Set(p.AP_CRUISE_CLIMB_ON, k(1)),
             *_engage(PITCH_ALTITUDE, THROTTLE_AIRSPEED, altitude_m=altitude_m, tas_mps=tas_mps),
             timer(max_time_s, dt_s)]
-    ends = (EndTest("ok", condition(*kind.reserve_reached(ac.spec, reserve_fraction)), "ok"),
+    ends = (EndTest("ok", condition(*ac.propulsion.store.reserve_reached(reserve_fraction)), "ok"),
             time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
     return _plan("cruise_climb", altitude_m, tas_mps, 0.0, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s)
 
@@ -529,7 +525,7 @@ def glide_plan(ac: Aircraft, altitude_m: float, tas_mps: float, duration_s: floa
     A constant-speed propeller's lever goes back with the power, as a pilot pulls it to low rpm
     (coarse pitch) to cut the windmilling propeller's drag in an engine-out glide (IFR Magazine,
     "Extending the Glide", ifr-magazine.com/technique/extending-the-glide)."""
-    sets = [Set(p.THROTTLE_CMD, k(0)), *as_sets(kind_of(ac.spec).stop()),
+    sets = [Set(p.THROTTLE_CMD, k(0)), *as_sets(ac.propulsion.plant.stop()),
             *as_sets(propeller_lever(ac.spec, cruise=True)),
             *_engage(PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=tas_mps), timer(duration_s, dt_s)]
     # the target: the proportional airspeed loop flies a little below it (the figures say what was flown)
@@ -616,12 +612,12 @@ def climb(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_mps: f
     status, message, h, t, _ = _flown(ac, plan, _against(progress, min(expected_s, max_time_s)))
     if status == "trim_failed":
         return _failed_trim("climb", t)
-    figures = climb_figures(h, from_altitude_m, to_altitude_m, tas_mps, kind_of(ac.spec))
+    figures = climb_figures(h, from_altitude_m, to_altitude_m, tas_mps, ac.propulsion.store)
     if status == "ceiling":
         message = (f"climb: the climb rate fell below 25 ft/min at {h['altitude_m'][-1]:.0f} m, "
                    f"short of {to_altitude_m:.0f} m")
     elif status == "energy_out":
-        message = (f"climb: {kind_of(ac.spec).energy_out_message} at t = {h['time_s'][-1]:.0f} s, "
+        message = (f"climb: {ac.propulsion.store.energy_out_message} at t = {h['time_s'][-1]:.0f} s, "
                    f"{h['altitude_m'][-1]:.0f} m, short of {to_altitude_m:.0f} m")
     return FlightResult("climb", status, message, h, figures, t, plan)
 
@@ -631,7 +627,7 @@ def _endurance_estimate_s(ac: Aircraft, altitude_m: float, tas_mps: float, weigh
     q = 0.5 * density(altitude_m) * tas_mps**2
     cl = weight_n / (q * ac.spec.wing.area_m2)
     drag = q * ac.spec.wing.area_m2 * (ac.aero.cd0 + ac.aero.k_induced * cl**2)
-    return kind_of(ac.spec).endurance_estimate_drag_s(ac.spec, drag, tas_mps)
+    return ac.propulsion.endurance_estimate_drag_s(drag, tas_mps)
 
 
 def fastest_mode_rate(ac: Aircraft, altitude_m: float, tas_mps: float) -> tuple[float, str]:
@@ -644,8 +640,6 @@ def fastest_mode_rate(ac: Aircraft, altitude_m: float, tas_mps: float) -> tuple[
     every bundled aircraft (17 1/s on the 6.4 kg electric at its (L/D)max speed, 23 1/s on a 0.3 kg
     one), since I_xx falls as the span squared times the mass.
     """
-    from .propulsion import build_propulsion
-
     a, g, spec = ac.aero, ac.geometry, ac.spec
     q = 0.5 * density(altitude_m) * tas_mps**2
     s, b, c = spec.wing.area_m2, spec.wing.span_m, spec.wing.mean_aerodynamic_chord_m
@@ -655,10 +649,9 @@ def fastest_mode_rate(ac: Aircraft, altitude_m: float, tas_mps: float) -> tuple[
         "yaw damping": q * s * b * b / (2 * tas_mps) * abs(a.cn_r_const) / g.izz_kgm2,
         "short period": math.sqrt(q * s * c * abs(a.cm_alpha_per_rad) / g.iyy_kgm2),
     }
-    prop = getattr(build_propulsion(spec), "propeller", None)
-    if prop is not None and prop.ixx_kgm2 > 0:
-        omega = prop.rated_rpm * 2 * math.pi / 60.0
-        rates["propeller spin"] = 2 * spec.propulsion.max_power_w / (omega * omega * prop.ixx_kgm2)
+    spin = ac.propulsion.thruster.spin_rate_per_s
+    if spin is not None:
+        rates["propeller spin"] = spin
     name = max(rates, key=rates.get)
     return rates[name], name
 
@@ -725,13 +718,13 @@ def cruise(ac: Aircraft, altitude_m: float, cl: float | None = None, tas_mps: fl
     if cl is not None and figures is not None:
         figures = replace(figures, cl_cmd=cl)
     if status == "ok":
-        what = kind_of(ac.spec).energy_word
+        what = ac.propulsion.store.energy_word
         until = f"{reserve_fraction:.0%} of the usable {what} remained" if reserve_fraction > 0 else \
             f"the usable {what} was gone"
         message = f"{maneuver}: flew until {until}"
     elif status == "time_limit" and cap_note:
         message = (f"{maneuver}: stopped at {max_time_s / u.HOUR:,.1f} h, {cap_note}, with usable "
-                   f"{kind_of(ac.spec).energy_word} left: range and endurance were not flown to the end")
+                   f"{ac.propulsion.store.energy_word} left: range and endurance were not flown to the end")
     return FlightResult(maneuver, status, message + step_note, h, figures, t, plan)
 
 
@@ -767,24 +760,24 @@ def quasi_steady_leg(ac: Aircraft, altitude_m: float, cl: float | None = None, r
     """
     from scipy.integrate import cumulative_simpson
 
-    kind = kind_of(ac.spec)
-    store = kind.store(ac.spec)
+    store = ac.propulsion.store
+    draw = store.leg_draw()
     if cl is None:
         cl = cruise_lift_coefficient(ac)
-    if store is None:  # the kind's store cannot be set at a point of the leg: fly it
+    if draw is None:  # the store cannot be set at a point of the leg: fly it
         r = cruise(ac, altitude_m, cl=cl, reserve_fraction=reserve_fraction, maneuver=maneuver)
-        return replace(r, message=r.message + f" (flown: the {kind.stored_energy_word} cannot be reckoned from trims)")
+        return replace(r, message=r.message + f" (flown: the {store.stored_energy_word} cannot be reckoned from trims)")
     sess = open_session(ac, DEFAULT_DT_S)
-    rec = Recorder(sess, (*p.STANDARD_CHANNELS, *kind.channels))
-    if not store.weight_changes and not store.sets(store.usable):
+    rec = Recorder(sess, (*p.STANDARD_CHANNELS, *ac.propulsion.channels))
+    if not draw.weight_changes and not draw.sets(draw.usable):
         points = 3  # nothing along the store changes the trim: the ends and the middle say it all
-    left = np.linspace(store.usable, store.usable * reserve_fraction, points)
+    left = np.linspace(draw.usable, draw.usable * reserve_fraction, points)
     first: TrimResult | None = None
     shares = _tank_shares(sess)
     for x in left:
         # an empty tank stops the engine: the last station is trimmed on a millionth of the store,
         # whose draw differs from the empty aircraft's by that millionth's weight
-        for prop, value in store.sets(max(float(x), 1e-6 * store.usable)):
+        for prop, value in draw.sets(max(float(x), 1e-6 * draw.usable)):
             if prop == p.TANK_CONTENTS_LBS.format(0) and len(shares) > 1:
                 for i, share in enumerate(shares):  # a model of several tanks: each its share
                     sess[p.TANK_CONTENTS_LBS.format(i)] = value * share
@@ -797,32 +790,32 @@ def quasi_steady_leg(ac: Aircraft, altitude_m: float, cl: float | None = None, r
         if not t.success:
             status = "thrust_short" if t.status == "thrust_short" else "trim_failed"
             return FlightResult(maneuver, status, f"{maneuver} (quasi-steady): cannot trim level at {altitude_m:.0f} "
-                                f"m, {v:.1f} m/s with {x:.4g} of {store.usable:.4g} left: {t.message}",
+                                f"m, {v:.1f} m/s with {x:.4g} of {draw.usable:.4g} left: {t.message}",
                                 TimeHistory({}), None, t)
         first = first or t
         rec.sample()
     h = rec.arrays()
-    rate = h[store.rate]
+    rate = h[draw.rate]
     if not np.all(rate > 0):
-        return FlightResult(maneuver, "flight_failed", f"{maneuver} (quasi-steady): the {kind.energy_word} is not "
+        return FlightResult(maneuver, "flight_failed", f"{maneuver} (quasi-steady): the {store.energy_word} is not "
                             "drawn at every station", TimeHistory({}), None, first)
-    drawn = store.usable - left  # what has been drawn at each station
+    drawn = draw.usable - left  # what has been drawn at each station
     time_s = cumulative_simpson(1.0 / rate, x=drawn, initial=0.0)
     h["time_s"] = time_s
     h["distance_m"] = cumulative_simpson(h["tas_mps"], x=time_s, initial=0.0)
-    if store.used is not None:
-        h[store.used] = drawn
+    if draw.used is not None:
+        h[draw.used] = drawn
     history = TimeHistory(h)
     figures = replace(cruise_figures(ac, history), cl_cmd=cl)
     message = (f"{maneuver} (quasi-steady): {points} level trims at C_L {cl:.3f} from the full "
-               f"{kind.energy_word} to {reserve_fraction:.0%} of it, integrated over what was drawn; not flown")
+               f"{store.energy_word} to {reserve_fraction:.0%} of it, integrated over what was drawn; not flown")
     return FlightResult(maneuver, "ok", message, history, figures, first)
 
 
 def quasi_steady_loiter(ac: Aircraft, altitude_m: float, reserve_fraction: float = 0.0,
                         points: int = QUASI_STEADY_POINTS) -> FlightResult:
     """:func:`loiter`'s leg reckoned from trims (:func:`quasi_steady_leg`)."""
-    cl_book = kind_of(ac.spec).endurance_cl(ac.aero.cd0, ac.aero.k_induced)
+    cl_book = ac.propulsion.thruster.endurance_cl(ac.aero.cd0, ac.aero.k_induced)
     cl = loiter_lift_coefficient(ac)
     r = quasi_steady_leg(ac, altitude_m, cl, reserve_fraction, "loiter", points)
     figures = replace(r.figures, cl_book_endurance=cl_book) if isinstance(r.figures, CruiseFigures) else None
@@ -847,7 +840,7 @@ def cruise_climb(ac: Aircraft, altitude_m: float, cl: float | None = None, reser
     figures = cruise_figures(ac, h) if len(h) > 2 else None
     if status == "ok":
         message = (f"cruise_climb: {v0:.2f} m/s and C_L held climbing from {altitude_m:.0f} m until the usable "
-                   f"{kind_of(ac.spec).energy_word} was gone")
+                   f"{ac.propulsion.store.energy_word} was gone")
     return FlightResult("cruise_climb", status, message, h, figures, t, plan)
 
 
@@ -866,12 +859,12 @@ def _against(progress: Progress | None, expected_s: float) -> Progress | None:
 def cruise_lift_coefficient(ac: Aircraft) -> float:
     """The book's range C_L (the kind's: (L/D)max at C_Di = C_D0, eq. 4.14, for a propeller; C_Di =
     C_D0 / 3, eq. 4.20, for a jet), or 0.9 C_Lmax when that is beyond it."""
-    return min(kind_of(ac.spec).range_cl(ac.aero.cd0, ac.aero.k_induced), 0.9 * ac.aero.cl_max)
+    return min(ac.propulsion.thruster.range_cl(ac.aero.cd0, ac.aero.k_induced), 0.9 * ac.aero.cl_max)
 
 
 def loiter_lift_coefficient(ac: Aircraft) -> float:
     """The book's endurance C_L (C_Di = 3 C_D0), or 0.9 C_Lmax when that is beyond it."""
-    return min(kind_of(ac.spec).endurance_cl(ac.aero.cd0, ac.aero.k_induced), 0.9 * ac.aero.cl_max)
+    return min(ac.propulsion.thruster.endurance_cl(ac.aero.cd0, ac.aero.k_induced), 0.9 * ac.aero.cl_max)
 
 
 
@@ -879,7 +872,7 @@ def loiter(ac: Aircraft, altitude_m: float, reserve_fraction: float = 0.0, dt_s:
            sample_s: float = 10.0, progress: Progress | None = None) -> FlightResult:
     """Cruise for endurance at the book's endurance C_L (maximum C_L^1.5/C_D: C_Di = 3 C_D0), or
     at 0.9 C_Lmax when that is beyond what the aircraft can fly, said in the message."""
-    cl_book = kind_of(ac.spec).endurance_cl(ac.aero.cd0, ac.aero.k_induced)
+    cl_book = ac.propulsion.thruster.endurance_cl(ac.aero.cd0, ac.aero.k_induced)
     cl = loiter_lift_coefficient(ac)
     r = cruise(ac, altitude_m, cl=cl, reserve_fraction=reserve_fraction, dt_s=dt_s, sample_s=sample_s,
                maneuver="loiter", progress=progress)

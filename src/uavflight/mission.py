@@ -194,7 +194,7 @@ def flights_for(ac: Aircraft, plan: MissionPlan) -> dict[str, Flight]:
         "cruise": Flight("cruise", (), _fly_cruise, 0.4),
         "loiter": Flight("loiter", ("cruise",) if _loiter_is_cruise(ac) else (), _fly_loiter, 0.26),
         **({"cruise climb": Flight("cruise climb", (), _fly_cruise_climb, 0.3)}
-           if ac.propulsion_kind.flies_cruise_climb else {}),
+           if ac.propulsion.thruster.flies_cruise_climb else {}),
         "glides": Flight("glides", (), _fly_glides, 0.02),
         "stall": Flight("stall", (), _fly_stall, 0.002),
     }
@@ -328,7 +328,7 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
                "glide": one_glide, "stall": flown["stall"]}
     return MissionResult(spec, ac.root, prediction, flown["trims"], tuple(curves), ceil,
                          flown["maximum level speed"], flights, tuple(comparisons_of(ac, prediction, flown)),
-                         ac.aero, JSBSIM_VERSION)
+                         ac.aero, JSBSIM_VERSION, propulsion=ac.propulsion)
 
 
 def ceilings_of(flown: Mapping[str, Any]) -> Ceilings:

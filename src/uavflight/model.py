@@ -1,5 +1,5 @@
-"""A generated aircraft, ready to fly: the spec, its aerodynamic model and geometry, and where
-its JSBSim files are. The stage between the models (:mod:`uavflight.aero`,
+"""A generated aircraft, ready to fly: the spec, its aerodynamic model, geometry and built
+propulsion, and where its JSBSim files are. The stage between the models (:mod:`uavflight.aero`,
 :mod:`uavflight.geometry`) and the flying; imports no jsbsim.
 """
 
@@ -13,37 +13,37 @@ from . import book
 from . import units as u
 from .aero import AeroModel
 from .atmosphere import density
+from .generate import generate_aircraft
 from .geometry import Geometry
-from .propulsion import PropulsionKind, kind_of
+from .propulsion import Propulsion
 from .spec import AircraftSpec
 
 
 @dataclass(frozen=True)
 class Aircraft:
-    """A generated aircraft, ready to fly: its spec, models and where JSBSim finds it."""
+    """A generated aircraft, ready to fly: its spec, models and where JSBSim finds it.
+
+    ``propulsion`` is built once (:func:`uavflight.propulsion.build_propulsion`) and carried: its
+    power plant, store and thruster answer every stage's questions about the propulsion (how it
+    starts and stops, when its energy is out, what it records, its thrust ceiling).
+    """
 
     spec: AircraftSpec
     root: Path
     aero: AeroModel
     geometry: Geometry
+    propulsion: Propulsion
 
     @property
     def name(self) -> str:
         return self.spec.name
 
-    @property
-    def propulsion_kind(self) -> PropulsionKind:
-        """The propulsion kind (:mod:`uavflight.propulsion`): its start and stop, energy bookkeeping,
-        recorded channels and book quantities."""
-        return kind_of(self.spec)
-
     @classmethod
     def generate(cls, spec: AircraftSpec, out_dir: Path) -> Aircraft:
         """Generate the JSBSim files for ``spec`` under ``out_dir`` and return the aircraft."""
-        from .generate import generate_aircraft
-
         generated = generate_aircraft(spec, Path(out_dir))
-        return cls(spec=spec, root=Path(out_dir), aero=generated.aero, geometry=generated.geometry)
+        return cls(spec=spec, root=Path(out_dir), aero=generated.aero, geometry=generated.geometry,
+                   propulsion=generated.propulsion)
 
     def stall_speed_mps(self, altitude_m: float, weight_n: float | None = None) -> float:
         """1-g stall speed at the generated C_Lmax (eq. 3.5) [m/s]."""

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from . import book
+from .aero import build_aero_model
 from .atmosphere import RHO0, density
 from .propulsion import BookPropulsion, kind_of
 from .spec import AircraftSpec
@@ -78,11 +79,10 @@ def book_aircraft_from_spec(spec: AircraftSpec) -> BookAircraft:
     power lapse is the kind's: Gagg and Ferrar's law for a piston (:func:`book.piston_power_lapse`),
     none for an electric motor.
     """
-    from .aero import build_aero_model
-
     aero = build_aero_model(spec)
-    eta, p_max = kind_of(spec).book_power_constants(spec)
-    propulsion = kind_of(spec).book_propulsion(spec)
+    kind = kind_of(spec)
+    eta, p_max = kind.power_constants(spec)
+    propulsion = kind.book(spec)
     w_to = spec.mass.gross_kg * G0
     w_final = spec.mass.zero_fuel_kg * G0
     return BookAircraft(

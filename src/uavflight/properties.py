@@ -12,20 +12,21 @@ Property names are JSBSim 1.3's (``src/FGFDMExec.cpp``, ``src/models/FGAtmospher
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Protocol
 
 from . import units as u
 from .jsbsim_xml.script import Const, Difference, Expr, Min, Prop, Set, Sum, Test
 
-# the generic engine properties, spelled once where the propulsion kinds (an earlier stage) set them
-from .propulsion.protocol import ADVANCE_CMD as ADVANCE_CMD
-from .propulsion.protocol import MAGNETO_CMD as MAGNETO_CMD
-from .propulsion.protocol import MIXTURE_CMD as MIXTURE_CMD
-from .propulsion.protocol import SET_RUNNING as SET_RUNNING
-from .propulsion.protocol import TANK_CONTENTS_LBS as TANK_CONTENTS_LBS
-from .propulsion.protocol import THROTTLE_CMD as THROTTLE_CMD
-from .propulsion.protocol import TOTAL_FUEL_LBS as TOTAL_FUEL_LBS
+# the generic engine properties, spelled once where the propulsion parts (an earlier stage) set
+# them, and the recorded channel, one type for the standard channels and the parts' own
+from .propulsion.parts import ADVANCE_CMD as ADVANCE_CMD
+from .propulsion.parts import MAGNETO_CMD as MAGNETO_CMD
+from .propulsion.parts import MIXTURE_CMD as MIXTURE_CMD
+from .propulsion.parts import SET_RUNNING as SET_RUNNING
+from .propulsion.parts import TANK_CONTENTS_LBS as TANK_CONTENTS_LBS
+from .propulsion.parts import THROTTLE_CMD as THROTTLE_CMD
+from .propulsion.parts import TOTAL_FUEL_LBS as TOTAL_FUEL_LBS
+from .propulsion.parts import RecordedChannel as Channel
 
 # ------------------------------------------------------------------ state
 SIM_TIME_S = "simulation/sim-time-sec"
@@ -109,16 +110,6 @@ THROTTLE_DEMAND = "systems/throttle/demand-norm"
 #: A flight's own bookkeeping, outside JSBSim: Python keeps these in a dict, an exported script
 #: declares them as its local properties.
 LOCAL_PREFIX = "uavflight/"
-
-
-@dataclass(frozen=True)
-class Channel:
-    """One recorded quantity: its SI name (unit in the name), the JSBSim property and the factor
-    that turns the property's value into SI."""
-
-    name: str
-    prop: str
-    to_si: float = 1.0
 
 
 # The quantities uavflight reads from every generated aircraft, SI name -> property, factor.

@@ -29,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .companions import companion_of
 from .outputs import atomic_write_bytes, atomic_write_text
 from .predict import BookPrediction
-from .propulsion import kind_of
 from .results import Comparison, FlightResult, MissionResult, Progress, SegmentFigures
 from .spec import NAME_PATTERN
 from .units import HOUR
@@ -180,7 +180,8 @@ def figure_plan(result: MissionResult) -> list[FigurePlan]:
                    lambda: plots.aero_coefficients(aero, trims)),
     ]
     # the range chart is the propulsion kind's: Breguet's for a fuel burner, none where the weight is constant
-    chart = kind_of(result.spec).range_chart(result.flights.get("cruise"), book_ac, result.prediction)
+    chart = companion_of(result.spec.propulsion.type).range_chart(result.flights.get("cruise"), book_ac,
+                                                                 result.prediction)
     args = chart.args
     plan.append(FigurePlan("range_chart", chart.caption,
                            None if args is None else (lambda: plots.range_chart(*args)), chart.reason))
@@ -304,7 +305,7 @@ def _aircraft_rows(result: MissionResult) -> list[tuple[str, str]]:
         ("mass: gross (empty + payload + fuel)",
          f"{num(m.gross_kg)} kg ({num(m.empty_kg)} + {num(m.payload_kg)} + {num(m.fuel_kg)})"),
     ]
-    rows += kind_of(s).spec_rows(s, num)  # propulsion, propeller, and the kind's energy constants
+    rows += companion_of(s.propulsion.type).spec_rows(s, num)  # propulsion, propeller, the energy constants
     return rows
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
@@ -17,6 +17,9 @@ import numpy as np
 
 from .aero import AeroModel
 from .predict import BookPrediction
+from .propulsion import Propulsion
+from .propulsion.battery import BatteryFigures
+from .propulsion.tanks import FuelFigures
 from .spec import AircraftSpec
 
 if TYPE_CHECKING:
@@ -139,23 +142,27 @@ class FigureSet:
     """
 
     def to_json(self) -> dict[str, float]:
-        """The figures by name, in field order, leaving out those that do not apply (None)."""
+        """The figures by name, in field order, leaving out those that do not apply (None); a
+        propulsion's group (a plain dataclass, not a figure set) stands flat among them."""
         out: dict[str, float] = {}
         for f in fields(self):
             v = getattr(self, f.name)
-            if v is not None and not isinstance(v, FigureSet):
+            if v is None or isinstance(v, FigureSet):
+                continue
+            if is_dataclass(v):
+                out.update({g.name: x for g in fields(v) if (x := getattr(v, g.name)) is not None})
+            else:
                 out[f.name] = v
         return out
 
     def value(self, name: str) -> float | None:
-        """The figure called ``name`` [SI], or None when there is no such figure here.
+        """The figure called ``name`` [SI], or None when there is no such figure here (a
+        propulsion group's figures included).
 
         Only for a figure a user names in text (a flight-test script's ``quantity:``); code reads
         the attributes.
         """
-        if name not in {f.name for f in fields(self)}:
-            return None
-        v = getattr(self, name)
+        v = FigureSet.to_json(self).get(name)  # this set's own, not a subclass's with its parts
         return None if isinstance(v, FigureSet) else v
 
 
@@ -224,46 +231,17 @@ class CruiseFigures(FigureSet):
     cl_mean: float
     #: mean propeller advance ratio [-]
     advance_ratio_mean: float
-    #: fuel burnt (piston; None otherwise) [kg]
-    fuel_used_kg: float | None = None
-    #: as-flown c = fuel weight / int(P_shaft), eq. 4.7 integrated (piston; None otherwise) [1/m]
-    sfc_per_m: float | None = None
-    #: as-flown c_t = fuel weight / int(T dt), eq. 4.8 integrated (turbojet; None otherwise) [1/s]
-    tsfc_per_s: float | None = None
-    #: battery energy counted by the battery (electric; None otherwise) [J]
-    energy_used_j: float | None = None
-    #: integral of the drawn battery power (electric; None otherwise) [J]
-    battery_energy_j: float | None = None
+    #: what the leg drew from its store, the propulsion's own group of figures: the fuel and its
+    #: c or c_t (:class:`uavflight.propulsion.tanks.FuelFigures`), or the battery energy
+    #: (:class:`uavflight.propulsion.battery.BatteryFigures`, a catalogue pack's charge and losses
+    #: beside it); in JSON its figures stand beside the others (None: a history made by hand)
+    energy: FuelFigures | BatteryFigures | None = None
     #: mean L/D, weighted as the kind's book range needs (ln W for piston, time for electric) [-]
     lift_to_drag: float
-    #: time-mean drag power D V (electric; None otherwise) [W]
-    mean_drag_power_w: float | None = None
     #: lift coefficient held (None when the leg held a speed instead) [-]
     cl_cmd: float | None = None
     #: the book's endurance C_L, C_Di = 3 C_D0 (a loiter's; None otherwise) [-]
     cl_book_endurance: float | None = None
-    #: a catalogue pack's charge counted by its system (electric catalogue; None otherwise) [A h]
-    charge_used_ah: float | None = None
-    #: the integral of the recorded battery current (electric catalogue; None otherwise) [A h]
-    charge_integral_ah: float | None = None
-    #: the pack's open-circuit energy, int(V_oc I_b) (electric catalogue; None otherwise) [J]
-    chemical_energy_j: float | None = None
-    #: the pack's heat, int(I_b^2 R_b) (electric catalogue; None otherwise) [J]
-    pack_heat_j: float | None = None
-    #: the motor's winding loss, int(I^2 R_m) (electric catalogue; None otherwise) [J]
-    motor_copper_loss_j: float | None = None
-    #: the motor's no-load loss, int(E I_n) (electric catalogue; None otherwise) [J]
-    motor_no_load_loss_j: float | None = None
-    #: the motor's shaft energy, int(J omega) (electric catalogue; None otherwise) [J]
-    motor_shaft_energy_j: float | None = None
-    #: time-mean battery current (electric catalogue; None otherwise) [A]
-    mean_battery_current_a: float | None = None
-    #: terminal voltage at the end of the leg (electric catalogue; None otherwise) [V]
-    end_voltage_v: float | None = None
-    #: time the motor's, the pack's current limit and full duty held (electric catalogue) [s]
-    motor_limited_s: float | None = None
-    pack_limited_s: float | None = None
-    voltage_limited_s: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -483,6 +461,7 @@ class MissionResult:
     aero: AeroModel | None = None
     jsbsim_version: str = ""  # the JSBSim that flew it
     run: Mapping[str, Any] | None = None  # the run's identity as written (spec hash, UTC time, version)
+    propulsion: Propulsion | None = field(default=None, compare=False)  # the aircraft's, as it flew
 
     @property
     def passed(self) -> bool:

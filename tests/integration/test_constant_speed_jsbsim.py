@@ -10,7 +10,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from uavflight import propulsion as pm
 from uavflight.maneuvers import climb, climb_curve
 from uavflight.model import Aircraft
 from uavflight.spec import load_spec
@@ -36,7 +35,7 @@ def test_the_governor_holds_the_rpm_over_the_climb_speeds(sentinel_cs):
     turns the governor's rpm within 1 % (the issue's figure; JSBSim's steady state settles far
     closer) and draws the rated power within 1 % (FGPiston at rated rpm and full throttle)."""
     ac = sentinel_cs
-    prop = pm.build_propulsion(ac.spec).propeller
+    prop = ac.propulsion.model.propeller
     curve = climb_curve(ac, altitude_m=0.0)
     assert curve.status == "ok", curve.message
     speeds = [p.tas_mps for p in curve.points]
@@ -53,7 +52,7 @@ def test_the_governor_holds_the_rpm_in_a_flown_climb(sentinel_cs, speed_factor):
     the first 5 s within 1 % of the governor's rpm (the loop's slowest time constant is 2 s by
     the governor scale's design, and the density falls 2 % over the climb)."""
     ac = sentinel_cs
-    prop = pm.build_propulsion(ac.spec).propeller
+    prop = ac.propulsion.model.propeller
     v = speed_factor * float(np.sqrt(2 * ac.spec.gross_weight_n / (1.225 * ac.spec.wing.area_m2 * ac.aero.cl_max)))
     r = climb(ac, 300.0, 500.0, v)
     assert r.ok, r.message
@@ -81,7 +80,7 @@ def test_the_cruise_rpm_saves_power_by_the_propellers_efficiency(which, request)
     from uavflight.maneuvers import cruise_lift_coefficient, loiter_lift_coefficient
 
     ac = request.getfixturevalue(which)
-    prop = pm.build_propulsion(ac.spec).propeller
+    prop = ac.propulsion.model.propeller
     for cl in (cruise_lift_coefficient(ac), loiter_lift_coefficient(ac)):
         v = ac.speed_for_cl_mps(cl, 1000.0)
         _, rated = trimmed_session(ac, 1000.0, v)
@@ -102,7 +101,7 @@ def test_a_flown_cruise_holds_the_cruise_rpm(sentinel_cs):
     of the cruise trim's (the leg is the trim, flown)."""
     from uavflight.maneuvers import cruise
 
-    prop = pm.build_propulsion(sentinel_cs.spec).propeller
+    prop = sentinel_cs.propulsion.model.propeller
     r = cruise(sentinel_cs, 1000.0, max_time_s=600.0)
     assert r.status == "time_limit", r.message
     h = r.history
@@ -125,7 +124,7 @@ def test_an_engine_out_glide_pulls_the_lever_back(sentinel_cs):
     from uavflight.maneuvers import glide
     from uavflight.predict import book_aircraft_from_spec
 
-    prop = pm.build_propulsion(sentinel_cs.spec).propeller
+    prop = sentinel_cs.propulsion.model.propeller
     r = glide(sentinel_cs, 1000.0)
     assert r.ok, r.message
     h = r.history

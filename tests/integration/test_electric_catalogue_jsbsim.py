@@ -77,7 +77,7 @@ def test_motor_current_is_eq_6_14_of_the_propeller_torque(stand_root):
     s = Stand(root, spec, 15.0, 0.5)
     s.run(20.0)
     f = s.fdm
-    cat = pm.build_propulsion(spec).catalogue
+    cat = pm.build_propulsion(spec).model.catalogue
     omega = f["propulsion/engine/propeller-rpm"] * 2 * math.pi / 60
     torque = f["propulsion/engine/power-hp"] * HORSEPOWER / omega
     kt, i_n = cat.motor.kt_nm_per_a, cat.motor.no_load_current_a
@@ -145,7 +145,7 @@ def test_a_current_limit_limits(tmp_path, which, code):
     import dataclasses
 
     spec = parse_spec(catalogue_raw())
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     cat = model.catalogue
     if which == "motor":
         cat = dataclasses.replace(cat, motor=dataclasses.replace(cat.motor, max_current_a=15.0))
@@ -184,9 +184,9 @@ def test_a_cruise_ends_at_the_cutoff_with_the_charge_counted(tmp_path):
     h, fig = r.history, r.figures
     b = spec.propulsion.battery
     assert h["battery_cutoff"][-1] == 1
-    assert fig.end_voltage_v == pytest.approx(b.cutoff_v, abs=0.5)
-    assert fig.charge_used_ah < b.capacity_ah
-    assert fig.charge_used_ah == pytest.approx(fig.charge_integral_ah, rel=5e-3)
+    assert fig.energy.end_voltage_v == pytest.approx(b.cutoff_v, abs=0.5)
+    assert fig.energy.charge_used_ah < b.capacity_ah
+    assert fig.energy.charge_used_ah == pytest.approx(fig.energy.charge_integral_ah, rel=5e-3)
     # the comparison: the checked as-flown endurance, Traub's Peukert row shown for information, and
     # the energy shares of the note closing on the pack's nominal energy (0.5 %: sampled integrals)
     from uavflight.compare import compare_cruise
@@ -196,9 +196,10 @@ def test_a_cruise_ends_at_the_cutoff_with_the_charge_counted(tmp_path):
     assert rows["endurance"].passed and rows["battery charge used"].passed
     assert rows["endurance (Peukert)"].passed is None
     nominal = b.voltage_v * b.capacity_ah * HOUR
-    left = nominal * (1 - fig.charge_used_ah / b.capacity_ah)
-    sag = b.voltage_v * fig.charge_used_ah * HOUR - fig.chemical_energy_j
-    parts = left + sag + fig.pack_heat_j + fig.motor_copper_loss_j + fig.motor_no_load_loss_j + fig.motor_shaft_energy_j
+    left = nominal * (1 - fig.energy.charge_used_ah / b.capacity_ah)
+    sag = b.voltage_v * fig.energy.charge_used_ah * HOUR - fig.energy.chemical_energy_j
+    e = fig.energy
+    parts = left + sag + e.pack_heat_j + e.motor_copper_loss_j + e.motor_no_load_loss_j + e.motor_shaft_energy_j
     assert parts == pytest.approx(nominal, rel=5e-3)
 
 

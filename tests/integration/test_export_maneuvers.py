@@ -45,7 +45,7 @@ def exported(request, tmp_path_factory):
     tmp = tmp_path_factory.mktemp(f"export-maneuvers-{request.param}")
     ac = Aircraft.generate(load_spec(ROOT / "aircraft" / f"{request.param}.yaml"), tmp / "uavflight")
     flights = _flights(ac)
-    scripts = {e.script_xml.stem: e for e in export_flights(flights, ac.spec, ac.root, tmp / "jsbsim")}
+    scripts = {e.script_xml.stem: e for e in export_flights(flights, ac.spec, ac.propulsion, ac.root, tmp / "jsbsim")}
     return flights, scripts
 
 
@@ -75,7 +75,8 @@ def test_a_loiter_that_is_the_cruise_is_not_exported_twice(tmp_path):
     ac = Aircraft.generate(load_spec(ROOT / "aircraft" / "sentinel.yaml"), tmp_path / "uavflight")
     glide = maneuvers.glide(ac, 1500.0, duration_s=5.0)
     not_flown = FlightResult("loiter", "ok", "the cruise's figures", TimeHistory({}), None)
-    written = export_flights({"glide": glide, "loiter": not_flown}, ac.spec, ac.root, tmp_path / "jsbsim")
+    written = export_flights({"glide": glide, "loiter": not_flown}, ac.spec, ac.propulsion, ac.root,
+                             tmp_path / "jsbsim")
     assert [e.script_xml.name for e in written] == ["glide.xml"]
     assert (tmp_path / "jsbsim" / "aircraft" / "sentinel" / "sentinel.xml").is_file()
 
@@ -85,19 +86,18 @@ def test_an_exported_constant_speed_cruise_sets_the_lever_back(tmp_path):
     as the executor does, so JSBSim alone flies uavflight's trajectory at the cruise rpm."""
     import dataclasses
 
-    from uavflight import propulsion as pm
 
     spec = load_spec(ROOT / "aircraft" / "sentinel.yaml")
     prop = dataclasses.replace(spec.propulsion.propeller, kind="constant_speed")
     spec = dataclasses.replace(spec, propulsion=dataclasses.replace(spec.propulsion, propeller=prop))
     ac = Aircraft.generate(spec, tmp_path / "uavflight")
     flight = maneuvers.cruise(ac, 1000.0, max_time_s=120.0)
-    (script,) = export_flights({"cruise": flight}, ac.spec, ac.root, tmp_path / "jsbsim")
+    (script,) = export_flights({"cruise": flight}, ac.spec, ac.propulsion, ac.root, tmp_path / "jsbsim")
     _, rows = fly_exported(script)
     t, v = flight.history["time_s"], flight.history["tas_mps"]
     tj, vj = rows["simulation/sim-time-sec"], rows["velocities/vt-fps"] * u.FOOT
     during = (tj >= t[0] - 1e-9) & (tj <= t[-1] + 1e-9)
     i = np.minimum(np.searchsorted(t, tj[during] - 1e-9), len(t) - 1)
     assert np.max(np.abs(v[i] - vj[during])) <= EXACT_MPS
-    cruise_rpm = pm.build_propulsion(ac.spec).propeller.cruise_governor_rpm
+    cruise_rpm = ac.propulsion.model.propeller.cruise_governor_rpm
     assert flight.history["propeller_rpm"][-1] == pytest.approx(cruise_rpm, rel=0.01)

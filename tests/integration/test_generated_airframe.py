@@ -27,7 +27,7 @@ from uavflight import book, predict
 from uavflight.atmosphere import density
 from uavflight.fdm import captured_console
 from uavflight.generate import generate_aircraft
-from uavflight.propulsion import kind_of
+from uavflight.propulsion import build_propulsion
 from uavflight.spec import load_spec
 from uavflight.units import DEGREE, FOOT, G0, INCH, POUND_FORCE, PSF, SLUG, SLUG_SQUARE_FOOT
 
@@ -163,11 +163,11 @@ def _trim_level(f, spec, h_m: float, v_mps: float) -> tuple[bool, str]:
         f.run_ic()
 
     ic()
-    kind = kind_of(spec)
-    for prop, value in kind.start(0.5):  # after run_ic, which re-initialises the engines
+    plant = build_propulsion(spec).plant
+    for prop, value in plant.start(0.5):  # after run_ic, which re-initialises the engines
         f[prop] = value
-    if kind.spinup_s > 0:  # FGElectric starts at 0 rpm: spin up, then re-IC
-        for _ in range(round(kind.spinup_s / DT_S)):
+    if plant.spinup_s > 0:  # FGElectric starts at 0 rpm: spin up, then re-IC
+        for _ in range(round(plant.spinup_s / DT_S)):
             f.run()
         ic()
     with captured_console() as console:

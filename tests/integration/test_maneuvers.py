@@ -26,7 +26,6 @@ from uavflight.maneuvers import (
 )
 from uavflight.model import Aircraft
 from uavflight.predict import book_aircraft_from_spec, predict
-from uavflight.propulsion import build_propulsion
 from uavflight.results import FlightResult, GlideFigures
 from uavflight.spec import load_spec, parse_spec
 from uavflight.units import G0, KILOGRAM_PER_KILOWATT_HOUR, KNOT
@@ -72,7 +71,7 @@ def test_max_level_speed_at_altitude_ignores_an_overspeed_propeller_balance(sent
     too high. Such a balance is not level flight: V_max is found at full throttle near rated rpm."""
     r = max_level_speed(sentinel, 6000.0)
     assert r.status == "ok", r.message
-    rated = build_propulsion(sentinel.spec).propeller.rated_rpm
+    rated = sentinel.propulsion.model.propeller.rated_rpm
     assert r.trim.throttle == pytest.approx(1.0, abs=2e-3)
     assert r.trim.propeller_rpm < 1.2 * rated
     assert r.limit == "thrust"
@@ -92,7 +91,7 @@ def test_a_climb_propeller_reaches_its_rpm_limit_before_full_throttle(tmp_path):
     ac = Aircraft.generate(spec, tmp_path / "climb-prop")
     r = max_level_speed(ac, 0.0)
     assert r.status == "ok" and r.limit == "propeller_rpm", r.message
-    limit = 1.2 * build_propulsion(spec).propeller.rated_rpm
+    limit = 1.2 * ac.propulsion.model.propeller.rated_rpm
     # the bisection ends within 1 mm/s of the limit's speed: rpm within 0.1 % below the limit
     assert limit * 0.999 < r.trim.propeller_rpm <= limit
     assert r.trim.throttle < 1.0 - 0.02  # well short of full throttle: the rpm, not the power, holds it
@@ -113,7 +112,7 @@ def test_a_stopped_engines_friction_never_holds_a_restarting_engine_stopped(tmp_
     ac = Aircraft.generate(load_spec(ROOT / "aircraft" / "aerosonde.yaml"), tmp_path / "aerosonde")
     r = max_level_speed(ac, 0.0)
     assert r.status == "ok", r.message
-    rated = build_propulsion(ac.spec).propeller.rated_rpm
+    rated = ac.propulsion.model.propeller.rated_rpm
     assert r.trim.throttle > 0.998 and r.trim.propeller_rpm > 0.9 * rated
     assert r.max_level_speed_mps > 34.0
 
@@ -268,11 +267,11 @@ def test_cruise_at_constant_cl_follows_breguet(sentinel):
     assert totals and max(totals) == pytest.approx(r.figures.endurance_s, rel=0.05)
     assert r.message == "cruise: flew until 80% of the usable fuel remained"
     f = r.figures
-    assert f.fuel_used_kg == pytest.approx(0.2 * sentinel.spec.mass.fuel_kg, rel=1e-3)
+    assert f.energy.fuel_used_kg == pytest.approx(0.2 * sentinel.spec.mass.fuel_kg, rel=1e-3)
     # brake SFC as flown is the spec's c within 3 % (the generator realises it, issue 3)
     c_spec = sentinel.spec.propulsion.sfc_kg_per_kwh * KILOGRAM_PER_KILOWATT_HOUR * G0
-    assert f.sfc_per_m == pytest.approx(c_spec, rel=0.03)
-    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag,
+    assert f.energy.sfc_per_m == pytest.approx(c_spec, rel=0.03)
+    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.energy.sfc_per_m, f.lift_to_drag,
                                           f.weight_start_n, f.weight_end_n)
     # 1 %: Breguet with the as-flown averages of eta, c and L/D (-0.53 % measured at 8.7 h)
     assert f.range_m == pytest.approx(r_book, rel=0.01)
@@ -287,11 +286,11 @@ def test_electric_cruise_battery_energy_is_the_integral_of_drawn_power(electric)
     assert r.ok, r.message
     f = r.figures
     usable = electric.spec.propulsion.battery.usable_energy_j
-    assert f.energy_used_j == pytest.approx(0.3 * usable, rel=1e-3)
+    assert f.energy.energy_used_j == pytest.approx(0.3 * usable, rel=1e-3)
     # 0.5 %: the battery system integrates the same drawn power the recorder samples every 10 s
-    assert f.energy_used_j == pytest.approx(f.battery_energy_j, rel=0.005)
+    assert f.energy.energy_used_j == pytest.approx(f.energy.battery_energy_j, rel=0.005)
     eta_m = electric.spec.propulsion.motor_efficiency
-    e_book = book.endurance_electric(f.energy_used_j, eta_m, f.propeller_efficiency, f.mean_drag_power_w)
+    e_book = book.endurance_electric(f.energy.energy_used_j, eta_m, f.propeller_efficiency, f.energy.mean_drag_power_w)
     # 1 %: weight constant; only the averaging of eta and D V over the leg remains
     assert f.endurance_s == pytest.approx(e_book, rel=0.01)
 
@@ -308,8 +307,8 @@ def test_quasi_steady_leg_is_the_flown_leg(which, reserve, request):
     f, q = flown.figures, quasi.figures
     # both draw the same store to the same reserve: the flown leg ends on the step that crosses it
     for used in ("fuel_used_kg", "energy_used_j"):
-        if getattr(f, used) is not None:
-            assert getattr(q, used) == pytest.approx(getattr(f, used), rel=1e-3)
+        if f.value(used) is not None:
+            assert q.value(used) == pytest.approx(f.value(used), rel=1e-3)
     # the autopilot holds the trim to a few metres and a fraction of a percent in speed, and the
     # trims hold the speed law it flies: the legs' time and distance agree to 0.2 % (the whole
     # sentinel cruise measured +0.06 %, the electric's +0.005 %)
@@ -346,7 +345,7 @@ def test_cruise_at_constant_airspeed_holds_it(sentinel):
     # the throttle loop holds the commanded airspeed within 0.5 % while the weight falls
     assert np.max(np.abs(h["tas_mps"] / v - 1)) < 0.005
     f = r.figures
-    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag,
+    r_book = book.breguet_range_propeller(f.propeller_efficiency, f.energy.sfc_per_m, f.lift_to_drag,
                                           f.weight_start_n, f.weight_end_n)
     # 1 %: eq. 4.12 with the as-flown averages; at constant V the L/D drifts, averaged over d(ln W)
     assert f.range_m == pytest.approx(r_book, rel=0.01)

@@ -87,7 +87,7 @@ def tunnel_root(tmp_path_factory):
 def test_eta_at_the_design_point_in_jsbsim(tunnel_root, name):
     """eta = T V / P_shaft at J_design equals the spec's eta within 3 % (JSBSim's own T and P)."""
     spec = spec_of(name)
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     t = Tunnel(tunnel_root, spec, prop.design_speed_mps, throttle=0.5)
     t.run(3.0)
     # throttle to the design advance ratio (secant on J)
@@ -112,14 +112,15 @@ def test_eta_at_the_design_point_in_jsbsim(tunnel_root, name):
 def test_piston_power_matches_the_python_engine_model(tunnel_root, altitude_m):
     """JSBSim's FGPiston steady state equals piston_power_w at the rpm it runs (0.5 %)."""
     spec = spec_of("sentinel")
-    model = pm.build_propulsion(spec)
+    built = pm.build_propulsion(spec)
+    model = built.model
     for throttle in (1.0, 0.6):
         t = Tunnel(tunnel_root, spec, model.propeller.design_speed_mps, altitude_m, throttle)
         t.run(4.0)
         rpm = t.fdm["propulsion/engine/engine-rpm"]
-        expected = pm.piston_power_w(model.piston, altitude_m, rpm, throttle)
+        expected = pm.piston.piston_power_w(model.piston, altitude_m, rpm, throttle)
         assert t.shaft_power_w == pytest.approx(expected, rel=0.005)
-        op = pm.operating_point(spec, t.axial_speed_mps, altitude_m, throttle)
+        op = pm.operating_point(built, t.axial_speed_mps, altitude_m, throttle)
         assert rpm == pytest.approx(op.engine_rpm, rel=0.005)
 
 
@@ -131,15 +132,16 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     model's pumping plus friction at the rpm the propeller windmills at (0.5 %, as the running
     engine's steady state is checked above)."""
     spec = spec_of(name)
-    model = pm.build_propulsion(spec)
+    built = pm.build_propulsion(spec)
+    model = built.model
     t = Tunnel(tunnel_root, spec, 0.6 * model.propeller.design_speed_mps, 1000.0, throttle=0.0)
-    for prop, value in pm.PISTON.stop():
+    for prop, value in built.plant.stop():
         t.fdm[prop] = value
     t.run(20.0)
     assert t.fdm["propulsion/engine/set-running"] == 0  # (propulsion/set-running is write-only)
     rpm = t.fdm["propulsion/engine/engine-rpm"]
     assert rpm > 0.5 * model.piston.idle_rpm  # windmilling (the magnetos, not the rpm, keep it stopped)
-    friction = pm.friction_power_w(model.piston, rpm)
+    friction = pm.piston.friction_power_w(model.piston, rpm)
     # 1e-3: the system reads the rpm of the step before (systems run before propulsion), and the
     # heavy generated propeller is still settling towards its windmilling rpm (4e-5 measured)
     assert t.fdm["propulsion/engine/friction-hp"] * HORSEPOWER == pytest.approx(friction, rel=1e-3)
@@ -147,7 +149,7 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
     assert t.shaft_power_w == pytest.approx(float(pumping) - friction, rel=0.005)
     assert t.thrust_n < 0  # the windmilling propeller drags
     # running again: FGPiston's own friction, none added on top
-    for prop, value in pm.PISTON.restart():
+    for prop, value in built.plant.restart():
         t.fdm[prop] = value
     t.fdm["fcs/throttle-cmd-norm"] = 0.5
     t.run(2.0)
@@ -157,7 +159,7 @@ def test_a_stopped_engine_absorbs_its_friction_while_the_propeller_windmills(tun
 
 def test_piston_full_throttle_rpm_is_sensible(tunnel_root):
     spec = spec_of("sentinel")
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     for v in (prop.design_speed_mps, prop.max_level_speed_mps):
         t = Tunnel(tunnel_root, spec, v, 0.0, 1.0)
         t.run(4.0)
@@ -169,13 +171,14 @@ def test_piston_full_throttle_rpm_is_sensible(tunnel_root):
 def test_brake_sfc_is_the_spec_c_across_cruise_power(tunnel_root, fraction):
     """Fuel burnt / brake work = the spec's sfc_kg_per_kwh within 3 % at 30-80 % power."""
     spec = spec_of("sentinel")
-    model = pm.build_propulsion(spec)
+    built = pm.build_propulsion(spec)
+    model = built.model
     # a cruise speed where 80 % of rated power is within reach of the fixed-pitch propeller
     v = 0.5 * (model.propeller.design_speed_mps + model.propeller.max_level_speed_mps)
     # throttle for the wanted power from the Python model (rpm balance with the propeller)
     from scipy.optimize import brentq
     target = fraction * spec.propulsion.max_power_w
-    throttle = brentq(lambda th: pm.operating_point(spec, v, 0.0, th).shaft_power_w - target, 0.02, 1.0)
+    throttle = brentq(lambda th: pm.operating_point(built, v, 0.0, th).shaft_power_w - target, 0.02, 1.0)
     t = Tunnel(tunnel_root, spec, v, 0.0, throttle)
     t.run(3.0)
     fuel0 = t.fdm["propulsion/total-fuel-lbs"] * POUND_MASS
@@ -275,7 +278,7 @@ def flight(root: Path, spec, airspeed_mps: float, altitude_m: float = 1000.0) ->
     fdm["ic/terrain-elevation-ft"] = altitude_m / FOOT - 1000.0
     fdm["ic/vt-fps"] = airspeed_mps / FOOT
     assert fdm.run_ic()
-    for prop, value in pm.kind_of(spec).start(0.5):
+    for prop, value in pm.build_propulsion(spec).plant.start(0.5):
         fdm[prop] = value
     return fdm
 
@@ -283,7 +286,7 @@ def flight(root: Path, spec, airspeed_mps: float, altitude_m: float = 1000.0) ->
 @pytest.mark.parametrize("name", ["sentinel", "electric"])
 def test_full_trim_passes_powered(generated, name):
     spec = spec_of(name)
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     for v in np.linspace(1.1 * prop.design_speed_mps, 0.85 * prop.max_level_speed_mps, 3):
         fdm = flight(generated, spec, float(v))
         fdm["simulation/do_simple_trim"] = 1  # raises if the trim fails
@@ -295,7 +298,8 @@ def test_full_trim_passes_powered(generated, name):
 def test_battery_counts_through_trim_and_reset(generated):
     spec = spec_of("electric")
     eta_m = spec.propulsion.motor_efficiency
-    prop = pm.build_propulsion(spec).propeller
+    built = pm.build_propulsion(spec)
+    prop, pack = built.model.propeller, built.store
     fdm = flight(generated, spec, 1.3 * prop.design_speed_mps)
     fdm["simulation/do_simple_trim"] = 1
     assert fdm["systems/battery/energy-used-j"] == 0.0  # trim and run_ic count nothing
@@ -316,14 +320,14 @@ def test_battery_counts_through_trim_and_reset(generated):
     fdm["fcs/throttle-cmd-norm"] = 0.5
     again = fly(20.0)
     assert fdm["systems/battery/energy-used-j"] == pytest.approx(again, rel=0.005)
-    for prop, value in pm.ELECTRIC.hold_counters(True):
+    for prop, value in pack.hold_counters(True):
         fdm[prop] = value
     held = fdm["systems/battery/energy-used-j"]
     fly(5.0)
     assert fdm["systems/battery/energy-used-j"] == held
-    for prop, value in pm.ELECTRIC.hold_counters(False):
+    for prop, value in pack.hold_counters(False):
         fdm[prop] = value
-    fdm[pm.ELECTRIC.reset_counters_prop] = 1
+    fdm[pack.reset_counters_prop] = 1
     fdm.run()
     assert fdm["systems/battery/energy-used-j"] == 0.0
     assert fdm["systems/battery/reset"] == 0.0  # one-shot
@@ -333,7 +337,7 @@ def test_battery_counts_through_trim_and_reset(generated):
 
 def test_piston_fuel_falls_at_c_times_power_in_flight(generated):
     spec = spec_of("sentinel")
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     fdm = flight(generated, spec, prop.design_speed_mps * 1.2)
     fdm["simulation/do_simple_trim"] = 1
     fuel0 = fdm["propulsion/total-fuel-lbs"]

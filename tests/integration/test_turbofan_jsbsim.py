@@ -55,7 +55,7 @@ def test_fuel_burnt_is_mattinglys_c_t_times_the_thrust_jsbsim_reports(stand, alt
         impulse += thrust_n(fdm) * DT
     burnt = fuel0 - fdm["propulsion/total-fuel-lbs"] * POUND_MASS
     c_t = burnt * G0 / impulse
-    c_model = float(pm.build_propulsion(spec).tsfc_at(altitude_m, tas_mps))
+    c_model = float(pm.build_propulsion(spec).model.tsfc_at(altitude_m, tas_mps))
     assert c_t == pytest.approx(c_model, rel=0.01), f"c_t {c_t:.6g} 1/s against {c_model:.6g}: {c_t / c_model - 1:+.3%}"
 
 
@@ -65,7 +65,7 @@ def test_thrust_is_mattinglys_lapse_at_every_throttle(stand, altitude_m, tas_mps
     and ours differ by under 0.1 %; the spools settle to 1e-4 in 5 s)."""
     root, spec = stand
     fdm = held(root, spec, tas_mps, altitude_m, throttle)
-    expected = pm.build_propulsion(spec).thrust_n(altitude_m, throttle, tas_mps)
+    expected = pm.build_propulsion(spec).model.thrust_n(altitude_m, throttle, tas_mps)
     assert thrust_n(fdm) == pytest.approx(expected, rel=0.005)
 
 

@@ -57,7 +57,7 @@ def test_fuel_burnt_is_c_t_times_the_thrust_jsbsim_reports(stand, altitude_m, ta
         impulse += thrust_n(fdm) * DT
     burnt = fuel0 - fdm["propulsion/total-fuel-lbs"] * POUND_MASS
     c_t = burnt * G0 / impulse
-    c_spec = pm.TURBOJET.book_propulsion(spec).tsfc_per_s
+    c_spec = pm.TURBOJET.book(spec).tsfc_per_s
     assert c_t == pytest.approx(c_spec, rel=0.01), f"c_t {c_t:.6g} 1/s against {c_spec:.6g}: {c_t / c_spec - 1:+.3%}"
 
 
@@ -67,7 +67,7 @@ def test_thrust_is_the_spec_lapse_at_every_throttle(stand, altitude_m, tas_mps, 
     ours differ by under 0.1 % in density; the spools settle to 1e-4 in 5 s)."""
     root, spec = stand
     fdm = held(root, spec, tas_mps, altitude_m, throttle)
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     expected = model.thrust_n(altitude_m, throttle)
     assert thrust_n(fdm) == pytest.approx(expected, rel=0.005)
     sigma = float(density(altitude_m) / RHO0)
@@ -77,17 +77,18 @@ def test_thrust_is_the_spec_lapse_at_every_throttle(stand, altitude_m, tas_mps, 
 def test_cutting_the_fuel_off_leaves_no_thrust_and_no_flow(stand):
     root, spec = stand
     fdm = held(root, spec, 80.0, 1000.0, 0.6)
-    for prop, value in pm.TURBOJET.stop():
+    turbine = pm.build_propulsion(spec).plant
+    for prop, value in turbine.stop():
         fdm[prop] = value
     for _ in range(round(2.0 / DT)):
         fdm.run()
     assert thrust_n(fdm) == 0.0
     assert fdm["systems/fuel/flow-kgps"] == 0.0
-    for prop, value in pm.TURBOJET.restart():
+    for prop, value in turbine.restart():
         fdm[prop] = value
     for _ in range(round(5.0 / DT)):
         fdm.run()
-    assert thrust_n(fdm) == pytest.approx(pm.build_propulsion(spec).thrust_n(1000.0, 0.6), rel=0.005)
+    assert thrust_n(fdm) == pytest.approx(pm.build_propulsion(spec).model.thrust_n(1000.0, 0.6), rel=0.005)
 
 
 # ----------------------------------------------------------------------------- flown legs

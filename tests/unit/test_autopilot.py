@@ -12,6 +12,7 @@ from uavflight.aero import build_aero_model
 from uavflight.autopilot import AutopilotPlant, design_gains
 from uavflight.geometry import build_geometry
 from uavflight.jsbsim_xml.autopilot import autopilot_plant, autopilot_system_xml
+from uavflight.propulsion import build_propulsion
 from uavflight.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -70,8 +71,9 @@ def test_speed_loops_scale_with_mass_and_thrust():
 def test_system_xml_is_well_formed_and_declares_its_inputs(name):
     spec = load_spec(ROOT / "aircraft" / f"{name}.yaml")
     aero = build_aero_model(spec)
-    geometry = build_geometry(spec, aero.cg_fraction_mac)
-    root = ET.fromstring(autopilot_system_xml(spec, aero, geometry))
+    propulsion = build_propulsion(spec)
+    geometry = build_geometry(spec, aero.cg_fraction_mac, propulsion.thruster.radius_m)
+    root = ET.fromstring(autopilot_system_xml(spec, aero, geometry, propulsion))
     assert root.tag == "system"
     declared = {p.text for p in root.findall("property")}
     for needed in ("ap/wings-level-on", "ap/heading-hold-on", "ap/pitch-mode", "ap/throttle-mode",
@@ -79,5 +81,5 @@ def test_system_xml_is_well_formed_and_declares_its_inputs(name):
         assert needed in declared
     outputs = {f.get("name") for f in root.iter("fcs_function")}
     assert {"ap/elevator-cmd-norm", "ap/aileron-cmd-norm", "ap/rudder-cmd-norm", "ap/throttle-cmd-norm"} <= outputs
-    plant = autopilot_plant(spec, aero, geometry)
+    plant = autopilot_plant(spec, aero, geometry, propulsion)
     assert plant.design_tas_mps > math.sqrt(2 * plant.mass_kg * 9.80665 / (1.225 * spec.wing.area_m2 * aero.cl_max))

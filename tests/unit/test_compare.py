@@ -6,7 +6,7 @@ import pytest
 
 from uavflight.compare import compare_ceilings, compare_climb_curve, make
 from uavflight.predict import BookAircraft, predict
-from uavflight.propulsion import PistonBook
+from uavflight.propulsion.piston import PistonBook
 from uavflight.results import Ceilings, ClimbCurve
 from uavflight.units import sfc_per_m_from_kg_per_kwh
 

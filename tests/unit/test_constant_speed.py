@@ -46,8 +46,8 @@ def test_the_design_pitch_column_is_the_fixed_pitch_propeller(name):
     """The same blades: at the design blade angle the 2-D tables are the fixed-pitch design's
     (the same BEM at the same pitch, the same installation factor), so eta at the design point
     is the spec's there too (to the linear interpolation between J rows, 0.5 %)."""
-    cs = pm.build_propulsion(constant_speed(name)).propeller
-    fp = pm.design_propeller(load_spec(ROOT / "aircraft" / f"{name}.yaml"))
+    cs = pm.build_propulsion(constant_speed(name)).model.propeller
+    fp = pm.propeller.design_propeller(load_spec(ROOT / "aircraft" / f"{name}.yaml"))
     assert cs.constant_speed and not fp.constant_speed
     assert cs.design_blade_angle_deg == pytest.approx(blade_angle_deg(fp.pitch_ratio), rel=1e-12)
     assert cs.design_blade_angle_deg in cs.blade_angles_deg
@@ -69,7 +69,7 @@ def test_full_power_is_absorbed_at_the_governor_rpm_over_the_climb_speeds(name):
     """What makes it a constant-speed propeller: from 1.15 V_stall to the fixed-pitch design's
     V_max, some blade angle of the range absorbs the rated power at the governor rpm."""
     spec = constant_speed(name)
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     prop = model.propeller
     p_max = spec.propulsion.max_power_w
     for v in np.linspace(0.55 * prop.design_speed_mps, prop.max_level_speed_mps, 8):
@@ -78,7 +78,7 @@ def test_full_power_is_absorbed_at_the_governor_rpm_over_the_climb_speeds(name):
         n = prop.governor_rpm / 60
         cp = float(prop.coefficients_at_pitch(v / (n * prop.diameter_m), beta)[1])
         assert cp * 1.225 * n**3 * prop.diameter_m**5 == pytest.approx(p_max, rel=1e-7)
-    assert prop.governor_rpm == pytest.approx(pm.design_propeller(load_spec(
+    assert prop.governor_rpm == pytest.approx(pm.propeller.design_propeller(load_spec(
         ROOT / "aircraft" / f"{name}.yaml")).rated_rpm, rel=1e-12)
 
 
@@ -86,7 +86,7 @@ def test_the_governor_scale_makes_the_loop_converge_at_the_trim_step():
     """b / a = GOVERNOR_RATIO at the stiffest condition: recomputed here from the tables with the
     written scale, the explicit Euler loop of FGPropulsion::GetSteadyState (0.5 s) settles."""
     spec = constant_speed("sentinel")
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     prop = model.propeller
     assert prop.governor_scale_per_deg > 1.0  # one degree per rpm-second would be far too stiff
     rho, d, i = 1.225, prop.diameter_m, prop.ixx_kgm2
@@ -112,7 +112,7 @@ def test_the_governor_scale_makes_the_loop_converge_at_the_trim_step():
 
 def test_the_file_is_fgpropellers_constant_speed_mode():
     spec = constant_speed("sentinel")
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     root = ET.fromstring(propeller_xml("sentinel", prop))
     # FGPropeller: <maxrpm> sets constant-speed mode; the governor asks for minrpm + (maxrpm -
     # minrpm) x advance: the rated rpm at advance 1, the cruise rpm at advance 0
@@ -134,14 +134,15 @@ def test_the_cruise_rpm_defaults_to_the_design_point_rpm_and_the_spec_may_set_it
     """Without ``cruise_rpm`` the lever goes back to the design-point rpm (where the fixed-pitch
     design's blade angle gives the spec's eta in level flight), below the rated rpm; the spec's
     figure is engine rpm (over the gear ratio for the propeller)."""
-    prop = pm.build_propulsion(constant_speed("sentinel")).propeller
+    prop = pm.build_propulsion(constant_speed("sentinel")).model.propeller
     assert prop.cruise_governor_rpm == pytest.approx(prop.design_rpm)
     assert prop.cruise_governor_rpm < 0.7 * prop.governor_rpm
     raw = yaml.safe_load((ROOT / "aircraft" / "sentinel.yaml").read_text())
     raw["propulsion"]["propeller"].update(kind="constant_speed", cruise_rpm=3000)
     spec = parse_spec(raw, "s.yaml")
     assert spec.propulsion.propeller.cruise_rpm == 3000
-    assert pm.build_propulsion(spec).propeller.cruise_governor_rpm == pytest.approx(3000 / spec.propulsion.gear_ratio)
+    governed = pm.build_propulsion(spec).model.propeller.cruise_governor_rpm
+    assert governed == pytest.approx(3000 / spec.propulsion.gear_ratio)
 
 
 def test_a_cruise_rpm_needs_a_constant_speed_propeller_below_the_rated_rpm():

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from uavflight import propulsion as pm
-from uavflight.propulsion.electric import ELECTRIC
+from uavflight.propulsion.battery import BatteryFigures
 from uavflight.results import TimeHistory
 from uavflight.spec import load_spec
 
@@ -18,10 +18,15 @@ def spec_of(name: str):
     return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
 
 
+#: The bundled electric's propulsion, designed once: its parts are what the flight asks.
+ELECTRIC = pm.build_propulsion(spec_of("electric"))
+MOTOR, PACK = ELECTRIC.plant, ELECTRIC.store
+
+
 def test_electric_has_no_lapse_and_a_battery():
     spec = spec_of("electric")
-    m = pm.build_propulsion(spec)
-    assert pm.shaft_power_available_w(spec, 4000.0) == spec.propulsion.max_power_w
+    m = ELECTRIC.model
+    assert pm.shaft_power_available_w(ELECTRIC, 4000.0) == spec.propulsion.max_power_w
     b = spec.propulsion.battery
     assert m.battery.usable_energy_j == pytest.approx(b.energy_wh * b.usable_fraction * 3600.0)
     assert m.battery.capacity_ah == pytest.approx(b.energy_wh / b.voltage_v)
@@ -34,16 +39,16 @@ def test_electric_has_no_lapse_and_a_battery():
 
 
 def test_start_is_the_throttle_and_nothing_restarts_or_stops():
-    assert ELECTRIC.start(0.5) == (("fcs/throttle-cmd-norm", 0.5),)
-    assert ELECTRIC.restart() == ELECTRIC.stop() == ()
-    assert ELECTRIC.spinup_s == 2.0 and not ELECTRIC.starts_running
+    assert MOTOR.start(0.5) == (("fcs/throttle-cmd-norm", 0.5),)
+    assert MOTOR.restart() == MOTOR.stop() == ()
+    assert MOTOR.spinup_s == 2.0 and not MOTOR.starts_running
 
 
 def test_the_battery_counter_is_held_through_trim_reset_after_it_and_restored_mid_flight():
-    assert ELECTRIC.hold_counters(True) == (("systems/battery/hold", 1.0),)
-    assert ELECTRIC.hold_counters(False) == (("systems/battery/hold", 0.0),)
-    assert ELECTRIC.reset_counters_prop == "systems/battery/reset"
-    assert ELECTRIC.counter_prop == "systems/battery/energy-used-j"
+    assert PACK.hold_counters(True) == (("systems/battery/hold", 1.0),)
+    assert PACK.hold_counters(False) == (("systems/battery/hold", 0.0),)
+    assert PACK.reset_counters_prop == "systems/battery/reset"
+    assert PACK.counter_prop == "systems/battery/energy-used-j"
 
 
 def test_channels_are_the_battery_state():
@@ -64,10 +69,9 @@ def test_channels_are_the_battery_state():
 def test_end_conditions_on_the_energy_used_in_joules(fraction):
     spec = spec_of("electric")
     usable = spec.propulsion.battery.usable_energy_j
-    assert ELECTRIC.energy_out(spec) == ("systems/battery/energy-used-j", "ge", usable)
-    assert ELECTRIC.reserve_reached(spec, fraction) == ("systems/battery/energy-used-j", "ge",
-                                                        usable * (1.0 - fraction))
-    assert (ELECTRIC.energy_word, ELECTRIC.stored_energy_word, ELECTRIC.energy_out_message) == (
+    assert PACK.energy_out() == ("systems/battery/energy-used-j", "ge", usable)
+    assert PACK.reserve_reached(fraction) == ("systems/battery/energy-used-j", "ge", usable * (1.0 - fraction))
+    assert (PACK.energy_word, PACK.stored_energy_word, PACK.energy_out_message) == (
         "energy", "battery energy", "the usable battery energy ran out")
 
 
@@ -81,33 +85,33 @@ def _history(m: int = 40) -> TimeHistory:
 def test_energy_figures_are_the_battery_energy_drawn():
     h = _history()
     used = h["battery_energy_used_j"]
-    assert ELECTRIC.energy_figures(h) == {"energy_used_j": float(used[-1] - used[0])}
+    assert PACK.energy_figures(h) == {"energy_used_j": float(used[-1] - used[0])}
 
 
 def test_cruise_energy_figures_are_the_counted_and_integrated_energy_and_time_means():
     h = _history()
     t = h["time_s"] - h["time_s"][0]
     ld = h["lift_n"] / np.maximum(h["drag_n"], 1e-9)
-    f = ELECTRIC.cruise_energy_figures(h, t, 3.5e5, ld)
-    assert f == {
-        "energy_used_j": float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0]),
-        "battery_energy_j": float(np.trapezoid(h["battery_power_w"], t)),
-        "lift_to_drag": float(np.trapezoid(ld, t) / t[-1]),  # the weight is constant: a time mean
-        "mean_drag_power_w": float(np.trapezoid(h["drag_n"] * h["tas_mps"], t) / t[-1]),
-    }
-    assert list(f) == ["energy_used_j", "battery_energy_j", "lift_to_drag", "mean_drag_power_w"]
+    f, weighted = ELECTRIC.cruise_energy_figures(h, t, 3.5e5, ld)
+    assert f == BatteryFigures(
+        energy_used_j=float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0]),
+        battery_energy_j=float(np.trapezoid(h["battery_power_w"], t)),
+        mean_drag_power_w=float(np.trapezoid(h["drag_n"] * h["tas_mps"], t) / t[-1]),
+    )
+    assert weighted == float(np.trapezoid(ld, t) / t[-1])  # the weight is constant: a time mean
 
 
 def test_endurance_estimate_is_usable_energy_times_motor_efficiency_over_power():
     spec = spec_of("electric")
     p = spec.propulsion
-    assert ELECTRIC.endurance_estimate_s(spec, 150.0) == pytest.approx(
-        p.battery.usable_energy_j * p.motor_efficiency / 150.0, rel=1e-12)
+    drag, v = 5.0, 30.0  # 150 W of drag power, P = D V / eta with the spec's eta
+    assert ELECTRIC.endurance_estimate_drag_s(drag, v) == pytest.approx(
+        p.battery.usable_energy_j * p.motor_efficiency * p.propeller.efficiency / 150.0, rel=1e-12)
 
 
 def test_book_quantities_are_the_battery_and_no_lapse():
     spec = spec_of("electric")
-    b = ELECTRIC.book_propulsion(spec)
+    b = pm.ELECTRIC.book(spec)
     assert (b.usable_energy_j, b.motor_efficiency) == (spec.propulsion.battery.usable_energy_j,
                                                        spec.propulsion.motor_efficiency)
     assert b.power_lapse(0.3) == 1.0 and b.lapse_source == "power lapse: none (electric)"
@@ -140,15 +144,17 @@ def test_payload_power_is_read_checked_and_reaches_the_book_and_the_files():
     raw["propulsion"]["payload_power_w"] = 25
     spec = parse_spec(raw, "e.yaml")
     assert spec.propulsion.payload_power_w == 25.0
-    assert ELECTRIC.book_propulsion(spec).payload_power_w == 25.0
-    assert ELECTRIC.endurance_estimate_s(spec, 100.0) == pytest.approx(
+    assert pm.ELECTRIC.book(spec).payload_power_w == 25.0
+    built = pm.build_propulsion(spec)
+    eta = spec.propulsion.propeller.efficiency
+    assert built.endurance_estimate_drag_s(100.0 * eta, 1.0) == pytest.approx(
         spec.propulsion.battery.usable_energy_j / (100.0 / spec.propulsion.motor_efficiency + 25.0))
-    assert "<value>25</value>" in _system_xml(pm.build_propulsion(spec))
+    assert "<value>25</value>" in _system_xml(built.model)
     raw["propulsion"]["payload_power_w"] = -1
     with pytest.raises(SpecError) as info:
         parse_spec(raw, "e.yaml")
     assert info.value.problems == ["propulsion.payload_power_w: must be between 0 and 100000 W, got -1"]
     cat = spec_of("electric-catalogue")
     cat = dataclasses.replace(cat, propulsion=dataclasses.replace(cat.propulsion, payload_power_w=30.0))
-    model = pm.build_propulsion(cat)
+    model = pm.build_propulsion(cat).model
     assert 'name="systems/battery/payload-power-w"' in _catalogue_system_xml(model, model.catalogue)

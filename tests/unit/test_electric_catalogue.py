@@ -28,7 +28,7 @@ from uavflight.propulsion.battery import (
     peukert_exponent,
     torque_limits_nm,
 )
-from uavflight.propulsion.electric import CHARGE_SPENT_AH, CUTOFF, ELECTRIC
+from uavflight.propulsion.bus import CHARGE_SPENT_AH, CUTOFF
 from uavflight.spec import parse_spec
 from uavflight.spec.electric import CatalogueBattery, Motor
 
@@ -185,7 +185,7 @@ def test_each_limit_holds_where_it_is_the_lowest():
 
 def test_catalogue_model_rpm_at_max_power_and_a_motor_too_small():
     spec = parse_spec(catalogue_raw())
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     cat = model.catalogue
     assert cat is not None
     rpm = model.motor.rated_rpm
@@ -274,13 +274,14 @@ def test_an_ideal_motor_on_a_catalogue_pack_and_the_reverse_are_refused():
 
 def test_a_catalogue_flight_ends_at_the_cutoff_and_its_reserve_too():
     spec = parse_spec(catalogue_raw())
-    assert ELECTRIC.energy_out(spec) == (CUTOFF, "ge", 0.5)
-    assert ELECTRIC.reserve_reached(spec, 0.2) == (CHARGE_SPENT_AH, "ge", pytest.approx(13.4 * 0.8))
+    pack = pm.build_propulsion(spec).store
+    assert pack.energy_out() == (CUTOFF, "ge", 0.5)
+    assert pack.reserve_reached(0.2) == (CHARGE_SPENT_AH, "ge", pytest.approx(13.4 * 0.8))
 
 
 def test_the_generated_power_system_writes_eq_6_14_and_the_discharge_constants():
     spec = parse_spec(catalogue_raw())
-    model = pm.build_propulsion(spec)
+    model = pm.build_propulsion(spec).model
     px = write(spec, model, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
     system = px.files[f"Systems/{spec.name}_power.xml"]
     kt = model.catalogue.motor.kt_nm_per_a

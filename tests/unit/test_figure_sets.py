@@ -3,10 +3,11 @@ figure a user names in text, a flight-test segment's part included. No JSBSim.""
 
 import json
 import math
-from dataclasses import FrozenInstanceError, fields
+from dataclasses import FrozenInstanceError, fields, is_dataclass
 
 import pytest
 
+from uavflight.propulsion.tanks import FuelFigures
 from uavflight.results import (
     ClimbFigures,
     CruiseFigures,
@@ -24,7 +25,7 @@ CRUISE = CruiseFigures(range_m=1.2e6, ground_distance_m=1.19e6, endurance_s=3600
                        mean_shaft_power_w=600.0, shaft_energy_j=2.16e7, weight_start_n=130.0, weight_end_n=100.0,
                        altitude_mean_m=1000.0, altitude_max_dev_m=0.5, tas_start_mps=40.0, tas_end_mps=36.0,
                        tas_mean_mps=38.0, density_kgm3=1.1117, cl_mean=0.6, advance_ratio_mean=0.55,
-                       fuel_used_kg=3.0, sfc_per_m=1.2e-6, lift_to_drag=12.5, cl_cmd=0.6)
+                       energy=FuelFigures(fuel_used_kg=3.0, sfc_per_m=1.2e-6), lift_to_drag=12.5, cl_cmd=0.6)
 GLIDE = GlideFigures(glide_ratio=12.4, sink_rate_mps=2.8, tas_mps=35.0, altitude_mean_m=1300.0, density_kgm3=1.0,
                      lift_n=200.0, drag_n=16.0, thrust_n=-0.5, weight_n=200.0)
 STALL = StallFigures(cl_max=1.45, alpha_at_cl_max_rad=0.26, stall_speed_mps=20.0, tas_at_cl_max_mps=20.5,
@@ -38,11 +39,27 @@ def _segment(**part) -> SegmentFigures:
                           tas_end_mps=36.0, ground_distance_m=1.19e6, fuel_used_kg=3.0, **part)
 
 
+def _flat_names(figures) -> list[str]:
+    """Every set field's name in order, a propulsion group's own fields in its place."""
+    out = []
+    for f in fields(figures):
+        v = getattr(figures, f.name)
+        if v is None:
+            continue
+        out += [g.name for g in fields(v) if getattr(v, g.name) is not None] if is_dataclass(v) else [f.name]
+    return out
+
+
 @pytest.mark.parametrize("figures", [CLIMB, CRUISE, GLIDE, STALL], ids=lambda f: type(f).__name__)
 def test_to_json_is_every_set_field_in_order_and_round_trips(figures):
     doc = figures.to_json()
-    assert list(doc) == [f.name for f in fields(figures) if getattr(figures, f.name) is not None]
-    assert type(figures)(**json.loads(json.dumps(doc))) == figures
+    assert list(doc) == _flat_names(figures)
+    back = json.loads(json.dumps(doc))
+    if isinstance(figures, CruiseFigures):  # the propulsion's group stands flat among the figures
+        group = {f.name for f in fields(FuelFigures)}
+        back = {**{k: v for k, v in back.items() if k not in group},
+                "energy": FuelFigures(**{k: v for k, v in back.items() if k in group})}
+    assert type(figures)(**back) == figures
 
 
 def test_fields_that_do_not_apply_are_left_out():

@@ -10,7 +10,7 @@ import pytest
 
 from uavflight import geometry as gm
 from uavflight.aero import build_aero_model
-from uavflight.propulsion import kind_of
+from uavflight.propulsion import build_propulsion
 from uavflight.spec import load_spec
 from uavflight.units import G0
 
@@ -22,9 +22,19 @@ def spec(request):
     return load_spec(request.param)
 
 
+_RADII: dict[str, float] = {}
+
+
+def _thruster_radius_m(spec) -> float:
+    """The built propulsion's thruster radius (a propeller's, 0 for a nozzle), designed once per spec."""
+    if spec.name not in _RADII:
+        _RADII[spec.name] = build_propulsion(spec).thruster.radius_m
+    return _RADII[spec.name]
+
+
 @pytest.fixture
 def geo(spec):
-    return gm.build_geometry(spec, build_aero_model(spec).cg_fraction_mac)
+    return gm.build_geometry(spec, build_aero_model(spec).cg_fraction_mac, _thruster_radius_m(spec))
 
 
 def test_tapered_planform_mac():
@@ -95,7 +105,7 @@ def test_roskam_inertias(spec, geo):
 
 def test_spec_inertias_are_used(spec):
     given = dataclasses.replace(spec, mass=dataclasses.replace(spec.mass, ixx_kgm2=1.0, izz_kgm2=3.0))
-    g = gm.build_geometry(given, build_aero_model(given).cg_fraction_mac)
+    g = gm.build_geometry(given, build_aero_model(given).cg_fraction_mac, _thruster_radius_m(spec))
     assert (g.ixx_kgm2, g.izz_kgm2) == (1.0, 3.0)
     assert "ixx" in g.inertia_source and "Roskam" in g.inertia_source
 
@@ -124,7 +134,7 @@ def test_gear_rests_level_with_the_design_loads(spec, geo):
 
 
 def test_ground_clearance(spec, geo):
-    r_prop = kind_of(spec).thruster_radius_m(spec)  # a propeller's radius, 0 for a jet
+    r_prop = _thruster_radius_m(spec)  # a propeller's radius, 0 for a jet
     assert geo.gear_height_m - geo.static_deflection_m > r_prop  # prop tip clear when resting
     assert geo.gear_height_m > 0.5 * spec.fuselage.diameter_m
     for c in geo.contacts:

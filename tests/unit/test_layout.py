@@ -26,7 +26,7 @@ STAGES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("executor", ("executor", "export")),
     ("maneuvers", ("maneuvers",)),
     ("identification", ("identify",)),
-    ("comparison", ("compare", "table")),
+    ("comparison", ("companions", "companions.", "compare", "table")),
     ("flight tests", ("flighttest.",)),
     ("main job", ("mission",)),
     ("validation", ("validate", "validate.")),

@@ -23,6 +23,7 @@ from uavflight.atmosphere import density
 from uavflight.compare import failed_run, make
 from uavflight.figures import ceilings_from_rates
 from uavflight.predict import BookAircraft, book_aircraft_from_spec, predict
+from uavflight.propulsion.tanks import FuelFigures
 from uavflight.results import (
     ClimbCurve,
     ClimbFigures,
@@ -147,8 +148,8 @@ def synthetic_flights(spec: AircraftSpec, electric: bool = False) -> dict[str, F
                                         altitude_max_dev_m=0.5, tas_start_mps=40.0, tas_end_mps=36.0,
                                         # an infinite and a NaN figure: results.json writes them as null
                                         tas_mean_mps=math.inf, density_kgm3=1.1117, cl_mean=0.6,
-                                        advance_ratio_mean=math.nan, fuel_used_kg=fuel0, sfc_per_m=c,
-                                        lift_to_drag=ld))
+                                        advance_ratio_mean=math.nan,
+                                        energy=FuelFigures(fuel_used_kg=fuel0, sfc_per_m=c), lift_to_drag=ld))
     glide = FlightResult("glide", "ok", "glide: 120 s power off at 35.00 m/s",
                          history(241, 120.0, altitude_m=lambda t: 1500.0 - 2.8 * t, tas_mps=35.0,
                                  alpha_rad=3.5 * DEGREE, throttle=0.0, distance_m=lambda t: 35.0 * t,

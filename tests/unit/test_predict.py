@@ -9,7 +9,8 @@ from scipy.optimize import brentq
 from uavflight import book
 from uavflight.atmosphere import RHO0, density
 from uavflight.predict import SERVICE_CEILING_CLIMB_MPS, BookAircraft, max_rate_of_climb, predict
-from uavflight.propulsion import ElectricBook, PistonBook
+from uavflight.propulsion.motor import ElectricBook
+from uavflight.propulsion.piston import PistonBook
 from uavflight.units import sfc_per_m_from_kg_per_kwh
 
 G0 = 9.80665

@@ -26,7 +26,7 @@ def spec_of(name: str):
 def test_eta_at_design_advance_ratio_is_the_spec_eta(name):
     # the requirement is 3 %; the tables are scaled to give it exactly
     spec = spec_of(name)
-    prop = pm.build_propulsion(spec).propeller
+    prop = pm.build_propulsion(spec).model.propeller
     eta = prop.efficiency(prop.design_advance_ratio)
     assert eta == pytest.approx(spec.propulsion.propeller.efficiency, rel=1e-6), (
         f"eta(J_d) {eta:.4f} vs spec {spec.propulsion.propeller.efficiency}")
@@ -35,7 +35,7 @@ def test_eta_at_design_advance_ratio_is_the_spec_eta(name):
 
 @pytest.mark.parametrize("name", AIRCRAFT)
 def test_propeller_curves_are_physical(name):
-    prop = pm.build_propulsion(spec_of(name)).propeller
+    prop = pm.build_propulsion(spec_of(name)).model.propeller
     j = np.asarray(prop.advance_ratio)
     ct = np.asarray(prop.thrust_coefficient_table)
     cp = np.asarray(prop.power_coefficient_table)
@@ -57,7 +57,7 @@ def test_propeller_curves_are_physical(name):
 @pytest.mark.parametrize("name", AIRCRAFT)
 def test_eta_below_the_actuator_disk_limit(name):
     # momentum theory: eta <= 2 / (1 + sqrt(1 + 8 C_T / (pi J^2))) (Glauert)
-    prop = pm.build_propulsion(spec_of(name)).propeller
+    prop = pm.build_propulsion(spec_of(name)).model.propeller
     j = np.linspace(0.05, prop.zero_thrust_advance_ratio * 0.98, 60)
     ct = np.asarray(prop.thrust_coefficient(j))
     ideal = 2.0 / (1.0 + np.sqrt(1.0 + 8.0 * ct / (math.pi * j**2)))
@@ -67,18 +67,18 @@ def test_eta_below_the_actuator_disk_limit(name):
 @pytest.mark.parametrize("name", AIRCRAFT)
 def test_full_throttle_rpm_is_sensible(name):
     spec = spec_of(name)
-    model = pm.build_propulsion(spec)
-    prop = model.propeller
+    built = pm.build_propulsion(spec)
+    prop = built.model.propeller
     rated_engine = prop.rated_rpm * spec.propulsion.gear_ratio
     for v in (prop.design_speed_mps, 0.5 * (prop.design_speed_mps + prop.max_level_speed_mps),
               prop.max_level_speed_mps):
-        op = pm.operating_point(spec, v, 0.0, 1.0)
+        op = pm.operating_point(built, v, 0.0, 1.0)
         assert op.engine_rpm <= 1.02 * rated_engine, f"{v:.1f} m/s: {op.engine_rpm:.0f} rpm"
         assert op.helical_tip_mach < 0.85
 
 
 def test_bem_static_and_windmill_signs():
-    ct, cp = pm.bem_coefficients([0.0, 0.5, 2.0], pitch_ratio=0.8, chord_scale=1.0, blades=2)
+    ct, cp = pm.propeller.bem_coefficients([0.0, 0.5, 2.0], pitch_ratio=0.8, chord_scale=1.0, blades=2)
     assert ct[0] > ct[1] > 0 > ct[2]
     assert cp[0] > 0 > cp[2]
 
@@ -87,7 +87,7 @@ def test_design_speed_defaults_to_max_l_over_d():
     spec = spec_of("sentinel")  # no design_speed_mps in the file
     w, s = spec.gross_weight_n, spec.wing.area_m2
     k = math.pi * spec.wing.aspect_ratio * spec.wing.oswald_efficiency * spec.drag.cd0
-    assert pm.design_speed_mps(spec) == pytest.approx(math.sqrt(2 * w / (1.225 * s)) * k**-0.25, rel=1e-12)
+    assert pm.propeller.design_speed_mps(spec) == pytest.approx(math.sqrt(2 * w / (1.225 * s)) * k**-0.25, rel=1e-12)
 
 
 def test_design_for_climb_absorbs_the_rated_power_at_the_climb_speed():
@@ -98,20 +98,22 @@ def test_design_for_climb_absorbs_the_rated_power_at_the_climb_speed():
     overspeeds at the cruise design's maximum level speed, as a climb propeller does."""
     spec = spec_of("sentinel")
     default = dataclasses.replace(spec.propulsion.propeller, design_for="climb")
-    assert pm.design_speed_mps(dataclasses.replace(spec, propulsion=dataclasses.replace(
-        spec.propulsion, propeller=default))) == pytest.approx(3 ** -0.25 * pm.design_speed_mps(spec), rel=1e-12)
+    assert pm.propeller.design_speed_mps(dataclasses.replace(spec, propulsion=dataclasses.replace(
+        spec.propulsion, propeller=default))) == pytest.approx(3 ** -0.25 * pm.propeller.design_speed_mps(spec),
+                                                               rel=1e-12)
     prop_climb = dataclasses.replace(default, efficiency=0.60, design_speed_mps=30.0)
     climb = dataclasses.replace(spec, propulsion=dataclasses.replace(spec.propulsion, propeller=prop_climb))
-    op = pm.operating_point(climb, 30.0)
-    prop = pm.build_propulsion(climb).propeller
+    climb_built, cruise_built = pm.build_propulsion(climb), pm.build_propulsion(spec)
+    op = pm.operating_point(climb_built, 30.0)
+    prop = climb_built.model.propeller
     # the design conditions, to the solver's 1e-4 and the table's linear interpolation
     assert op.propeller_rpm == pytest.approx(prop.rated_rpm, rel=2e-3)
     assert op.shaft_power_w == pytest.approx(spec.propulsion.max_power_w, rel=5e-3)
     assert op.efficiency == pytest.approx(0.60, rel=5e-3)
-    cruise_op = pm.operating_point(spec, 30.0)
+    cruise_op = pm.operating_point(cruise_built, 30.0)
     assert op.thrust_n > 1.05 * cruise_op.thrust_n
-    v_max = pm.build_propulsion(spec).propeller.max_level_speed_mps
-    assert pm.operating_point(climb, v_max).propeller_rpm > 1.2 * prop.rated_rpm
+    v_max = cruise_built.model.propeller.max_level_speed_mps
+    assert pm.operating_point(climb_built, v_max).propeller_rpm > 1.2 * prop.rated_rpm
 
 
 def test_design_for_is_checked():
@@ -131,7 +133,7 @@ def test_design_for_is_checked():
 
 @pytest.mark.parametrize("name", AIRCRAFT)
 def test_inertia_at_least_the_trim_steady_state_minimum(name):
-    prop = pm.build_propulsion(spec_of(name)).propeller
+    prop = pm.build_propulsion(spec_of(name)).model.propeller
     assert prop.ixx_kgm2 >= prop.ixx_steady_state_kgm2 > 0
     assert prop.ixx_kgm2 >= prop.ixx_physical_kgm2 > 0
 
@@ -152,7 +154,7 @@ def test_an_engine_too_weak_for_the_design_speed_is_refused_at_once_naming_the_d
     spec = spec_of("sentinel")
     weak = dataclasses.replace(spec, propulsion=dataclasses.replace(spec.propulsion, max_power_w=power_w))
     with pytest.raises(GenerationError) as info:
-        pm.design_propeller(weak)
+        pm.propeller.design_propeller(weak)
     message = str(info.value)
     # hand: at the (L/D)max speed D = W / (L/D)max, so level flight needs
     # W V / (L/D)max = 1471.0 N * 28.89 m/s / 13.699 = 3,102 W (eqs. 4.14, 4.15); full throttle

@@ -26,7 +26,7 @@ def _parse(text: str) -> ET.Element:
 @pytest.fixture(scope="module", params=["sentinel", "electric"])
 def written(request):
     spec = spec_of(request.param)
-    return spec, propulsion_xml(spec, (1.0, 0.0, 0.0), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
+    return spec, propulsion_xml(spec, pm.build_propulsion(spec), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
 
 
 def _system(spec, px) -> ET.Element:
@@ -48,7 +48,7 @@ def test_xml_files_parse_and_expose_the_properties(written):
     assert [float(thruster.find(f"location/{a}").text) for a in "xyz"] == [2.0, 0.0, 0.1]
     prop = _parse(px.files[f"Engines/{name}_prop.xml"])
     rows = prop.find("table[@name='C_THRUST']/tableData").text.split("\n")
-    assert len([r for r in rows if r.strip()]) == len(pm.build_propulsion(spec).propeller.advance_ratio)
+    assert len([r for r in rows if r.strip()]) == len(pm.build_propulsion(spec).model.propeller.advance_ratio)
     system = _system(spec, px)
     declared = {p.text for p in system.findall("property")}
     assert "ap/throttle-cmd-norm" in declared
@@ -59,7 +59,7 @@ def test_xml_files_parse_and_expose_the_properties(written):
 
 def test_the_electric_system_has_the_battery_and_no_tank():
     spec = spec_of("electric")
-    px = propulsion_xml(spec, (1.0, 0.0, 0.0), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
+    px = propulsion_xml(spec, pm.build_propulsion(spec), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
     system = _system(spec, px)
     names = {c.get("name") for c in system.iter() if c.get("name")}
     declared = {p.text for p in system.findall("property")}
@@ -70,7 +70,7 @@ def test_the_electric_system_has_the_battery_and_no_tank():
 
 def test_the_piston_system_draws_the_fuel_from_its_tank():
     spec = spec_of("sentinel")
-    px = propulsion_xml(spec, (1.0, 0.0, 0.0), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
+    px = propulsion_xml(spec, pm.build_propulsion(spec), (2.0, 0.0, 0.1), (0.9, 0.0, 0.0))
     system = _system(spec, px)
     names = {c.get("name") for c in system.iter() if c.get("name")}
     outputs = {o.text for o in system.iter("output")}
@@ -83,16 +83,17 @@ def test_the_piston_system_draws_the_fuel_from_its_tank():
 
 
 def test_every_power_system_property_the_kind_flies_with_is_in_its_files(written):
-    """The kind names its systems/* properties and its writer writes them: each one the hooks set,
-    record or test is declared or computed by the power system."""
+    """The parts name their systems/* properties and the kind's writer writes them: each one the
+    plant and the store set, record or test is declared or computed by the power system."""
     spec, px = written
-    kind = pm.kind_of(spec)
+    built = pm.build_propulsion(spec)
+    plant, store = built.plant, built.store
     system = _system(spec, px)
     made = {c.get("name") for c in system.iter() if c.get("name")} | {p.text for p in system.findall("property")}
     made |= {o.text for o in system.iter("output")}
-    named = {p for p, _ in (*kind.start(0.5), *kind.restart(), *kind.stop(), *kind.hold_counters(True))}
-    named |= {c.prop for c in kind.channels} | {kind.energy_out(spec)[0], kind.reserve_reached(spec, 0.2)[0]}
-    named |= {p for p in (kind.counter_prop, kind.reset_counters_prop) if p is not None}
+    named = {p for p, _ in (*plant.start(0.5), *plant.restart(), *plant.stop(), *store.hold_counters(True))}
+    named |= {c.prop for c in built.channels} | {store.energy_out()[0], store.reserve_reached(0.2)[0]}
+    named |= {p for p in (store.counter_prop, store.reset_counters_prop, *store.more_counter_props) if p is not None}
     own = {p for p in named if p.startswith("systems/")}
     assert own, "every kind here has a power system the flight uses"
     assert own <= made, own - made

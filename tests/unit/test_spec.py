@@ -44,7 +44,7 @@ def test_example_spec_loads_with_defaults():
 def test_electric_spec_parses():
     spec = parse_spec(ELECTRIC)
     assert spec.propulsion.type == "electric"
-    assert kind_of(spec).kind == "electric"
+    assert kind_of(spec).name == "electric"
     assert spec.mass.fuel_kg == 0.0
     assert spec.propulsion.battery.usable_energy_j == pytest.approx(500 * 0.9 * 3600)
 

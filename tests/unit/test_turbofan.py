@@ -14,7 +14,7 @@ import yaml
 from uavflight import aero
 from uavflight.errors import SpecError
 from uavflight.propulsion import TURBOFAN, build_propulsion, kind_of
-from uavflight.propulsion.turbojet import mattingly_lapse, mattingly_tsfc_ratio
+from uavflight.propulsion.turbine import mattingly_lapse, mattingly_tsfc_ratio
 from uavflight.spec import load_spec, parse_spec
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -118,7 +118,7 @@ def test_mattingly_tsfc_by_hand():
 
 def test_turbofan_model_thrust_and_fuel_at_a_condition():
     spec = load_spec(HALE_PATH)
-    m = build_propulsion(spec)
+    m = build_propulsion(spec).model
     # full thrust = T_SL alpha; throttle 0.5 with idle 0.05: (0.05 + 0.95 x 0.25) of it
     full = 33362.0 * mattingly_lapse(5000.0, 150.0 / 320.545)
     assert m.full_thrust_n(5000.0, 150.0) == pytest.approx(full, rel=1e-4)

@@ -14,7 +14,7 @@ from uavflight import book
 from uavflight.errors import SpecError
 from uavflight.predict import book_aircraft_from_spec, predict
 from uavflight.propulsion import TURBOJET, build_propulsion, kind_of
-from uavflight.propulsion.turbojet import MAX_MACH, jet_range_cl
+from uavflight.propulsion.turbine import MAX_MACH, jet_range_cl
 from uavflight.spec import load_spec, parse_spec
 from uavflight.units import G0, HOUR, tsfc_kg_per_n_h_from_per_s, tsfc_per_s_from_kg_per_n_h
 
@@ -99,7 +99,7 @@ def test_tsfc_units_by_hand():
 
 def test_thrust_follows_the_lapse_and_the_throttle_law():
     spec = load_spec(JET_PATH)
-    m = build_propulsion(spec)
+    m = build_propulsion(spec).model
     assert m.full_thrust_n(0.0) == pytest.approx(392.0, rel=1e-12)
     # ISA 5000 m geopotential: sigma 0.60091 (ICAO Doc 7488); 5000 m geometric is 3.9 m lower in
     # geopotential height, sigma 0.6012 (0.04 % more)

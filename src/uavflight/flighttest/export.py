@@ -8,14 +8,13 @@ from pathlib import Path
 from ..export import ExportedScript, export_plan, plan_events
 from ..jsbsim_xml.script import Event
 from ..model import Aircraft
-from ..propulsion import kind_of
 from .language import FlightTestScript
 from .plan import FlightPlan, plan_flight
 
 
 def script_events(plan: FlightPlan, ac: Aircraft) -> tuple[list[Event], dict[str, float]]:
     """The script's plan as JSBSim events, and the script-local properties they use."""
-    return plan_events(plan.plan, kind_of(ac.spec), ac.spec)
+    return plan_events(plan.plan, ac.propulsion, ac.spec)
 
 
 def export_jsbsim_script(script: FlightTestScript, out_dir: str | Path) -> ExportedScript:
@@ -31,7 +30,7 @@ def export_jsbsim_script(script: FlightTestScript, out_dir: str | Path) -> Expor
     plan = plan_flight(script, ac)
     description = (f"uavflight flight-test script {script.name!r} ({script.source_path}), aircraft generated "
                    f"from {script.aircraft_path},")
-    return export_plan(plan.plan, ac.spec, ac.root, out, description)
+    return export_plan(plan.plan, ac.spec, ac.propulsion, ac.root, out, description)
 
 
 __all__ = ["ExportedScript", "export_jsbsim_script", "script_events"]

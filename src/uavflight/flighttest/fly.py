@@ -13,7 +13,6 @@ from ..executor import FlownProgram
 from ..executor import fly_plan as fly
 from ..figures import cruise_figures, glide_figures, stall_figures
 from ..model import Aircraft
-from ..propulsion import kind_of
 from ..results import ClimbFigures, FlightResult, SegmentFigures, TimeHistory, TrimResult
 from .language import (
     ClimbSegment,
@@ -35,7 +34,7 @@ def _result(ac: Aircraft, seg: Segment, flown: FlownProgram, first: TrimResult) 
     if status == "ok" and isinstance(seg, CruiseSegment) and seg.reserve_fraction is not None \
             and np.ptp(history["time_s"]) == 0.0:
         status, message = "reserve_at_start", (
-            f"the {kind_of(ac.spec).stored_energy_word} was already down "
+            f"the {ac.propulsion.store.stored_energy_word} was already down "
             f"to {seg.reserve_fraction:.0%} of the usable when the segment started")
     figures = segment_figures(ac, seg, history)
     if status == "ok":
@@ -85,7 +84,7 @@ def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> SegmentFigure
     if len(h) < 2:
         return None
     t = h["time_s"]
-    energy = kind_of(ac.spec).energy_figures(h)
+    energy = ac.propulsion.store.energy_figures(h)
     common = SegmentFigures(
         duration_s=float(t[-1] - t[0]),
         altitude_start_m=float(h["altitude_m"][0]), altitude_end_m=float(h["altitude_m"][-1]),

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
 from .. import units as u
 from ..fdm import DEFAULT_DT_S
+from ..propulsion import KINDS, Kind
 from ..spec import AircraftSpec
 
 SEGMENT_KINDS = ("trim", "climb", "cruise", "loiter", "cruise_climb", "glide", "stall", "elevator_doublet",
@@ -126,7 +128,28 @@ class Quantity:
     comparison: str | None = None
     book_kinds: tuple[str, ...] = ()
     band: bool = False
-    propulsion: tuple[str, ...] | None = None  # the propulsion kinds it is for (None: every kind)
+    #: which propulsion kinds it is for, by their parts (None: every kind)
+    propulsion: Callable[[Kind], bool] | None = None
+
+    def for_kinds(self) -> tuple[str, ...]:
+        """The names of the propulsion kinds this quantity is for, in the registry's order."""
+        return tuple(name for name, kind in KINDS.items() if self.propulsion is None or self.propulsion(kind))
+
+
+def _burns_fuel(kind: Kind) -> bool:
+    return kind.burns_fuel
+
+
+def _draws_battery(kind: Kind) -> bool:
+    return kind.draws_battery
+
+
+def _flies_cruise_climb(kind: Kind) -> bool:  # a nozzle's thrust falls with density (eq. 4.17)
+    return kind.thruster.flies_cruise_climb
+
+
+def _burns_fuel_by_thrust(kind: Kind) -> bool:  # c_t, fuel per thrust (eq. 4.8): a jet's
+    return kind.burns_fuel and not kind.drives_propeller
 
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
@@ -159,17 +182,17 @@ QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
     Quantity("fuel_used_kg", "kg", "fuel burnt in the segment (the book's for the distance flown: cruise, "
              "loiter, cruise_climb)", segment_kinds=SEGMENT_KINDS, comparison="fuel burned",
              book_kinds=("cruise", "loiter", "cruise_climb"),
-             propulsion=("piston", "turbojet", "turbofan")),
+             propulsion=_burns_fuel),
     Quantity("energy_used_j", "J", "battery energy drawn in the segment (book: the integral of drawn power; "
              "cruise, loiter)", segment_kinds=SEGMENT_KINDS, comparison="battery energy used",
-             book_kinds=("cruise", "loiter"), propulsion=("electric",)),
+             book_kinds=("cruise", "loiter"), propulsion=_draws_battery),
     Quantity("tsfc_per_s", "1/s", "the thrust specific fuel consumption flown, fuel weight burnt over int(T dt) "
              "(eq. 4.8; book: the spec's c_t)", segment_kinds=("cruise", "loiter", "cruise_climb"),
              comparison="thrust specific fuel consumption c_t", book_kinds=("cruise", "loiter", "cruise_climb"),
-             propulsion=("turbojet", "turbofan")),
+             propulsion=_burns_fuel_by_thrust),
     Quantity("final_altitude_m", "m", "the cruise-climb's altitude at its end (book: the ISA altitude of "
              "rho_start W_final / W_start, where constant V and C_L put it)", segment_kinds=("cruise_climb",),
-             comparison="final altitude", book_kinds=("cruise_climb",), propulsion=("turbojet", "turbofan")),
+             comparison="final altitude", book_kinds=("cruise_climb",), propulsion=_flies_cruise_climb),
     Quantity("glide_ratio", "-", "horizontal over vertical speed, second half of the glide",
              segment_kinds=("glide",), comparison="glide ratio", book_kinds=("glide",)),
     Quantity("sink_rate_mps", "m/s", "sink rate, second half of the glide", segment_kinds=("glide",),

@@ -11,6 +11,7 @@ from typing import Any
 
 from ..errors import SpecError
 from ..fields import Checker, fmt, fmt_g
+from ..propulsion import kind_of
 from ..spec import NAME_PATTERN, AircraftSpec, load_spec
 from ..yamlfile import parse_yaml, read_text, read_yaml
 from .language import (
@@ -202,10 +203,8 @@ def _check_sequence(c: Checker, initial: InitialCondition, segments: Sequence[Se
 
 
 def _check_kinds_for(c: Checker, spec: AircraftSpec, segments: Sequence[Segment]) -> None:
-    """Segments only some propulsion kinds fly: the cruise-climb of eq. 4.17 is a jet's."""
-    from ..propulsion import kind_of
-
-    if kind_of(spec).flies_cruise_climb:
+    """Segments only some propulsion kinds fly: the cruise-climb of eq. 4.17 is a jet's (a nozzle's)."""
+    if kind_of(spec).thruster.flies_cruise_climb:
         return
     for i, s in enumerate(segments):
         if s.kind == "cruise_climb":
@@ -353,9 +352,9 @@ def _check_check(c: Checker, raw: Any, path: str, segments: Mapping[str, Segment
             c.add(f"{path}.after_s", "goes with the band quantities (altitude_m, tas_mps) only")
         else:
             after = c.number(m, path, "after_s", *_HOLD)
-    if q.propulsion is not None and spec is not None and spec.propulsion.type not in q.propulsion:
+    if q.propulsion is not None and spec is not None and not q.propulsion(kind_of(spec)):
         alt = {"fuel_used_kg": "energy_used_j", "energy_used_j": "fuel_used_kg"}.get(q.name, "another quantity")
-        c.add(f"{path}.quantity", f"{q.name} is for {' or '.join(q.propulsion)} aircraft; {spec.name} is "
+        c.add(f"{path}.quantity", f"{q.name} is for {' or '.join(q.for_kinds())} aircraft; {spec.name} is "
               f"{spec.propulsion.type} (use {alt})")
     crit = _check_criterion(c, m, path, q, kind)
     name = m.get("name")

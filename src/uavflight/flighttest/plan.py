@@ -56,8 +56,7 @@ from ..plan import (
     time_is_up,
     timer,
 )
-from ..propulsion import kind_of
-from ..propulsion.protocol import PropulsionKind
+from ..propulsion import Propulsion
 from .language import (
     DEFAULT_RESERVE_MAX_S,
     DT_S,
@@ -99,7 +98,7 @@ class _PlanState:
     """The flight so far, as the next segment's builder finds it."""
 
     ac: Aircraft
-    kind: PropulsionKind
+    propulsion: Propulsion
     dt: float
     index: int = 0
     start_m: float = 0.0  # where the segment starts, as planned [m]
@@ -112,11 +111,12 @@ class _PlanState:
     notes: list[str] = field(default_factory=list)
 
     def energy_out(self) -> EndTest:
-        return EndTest("energy_out", condition(*self.kind.energy_out(self.ac.spec)), self.kind.energy_out_message)
+        store = self.propulsion.store
+        return EndTest("energy_out", condition(*store.energy_out()), store.energy_out_message)
 
     def restart(self) -> list[Set]:
         """A stopped engine started again (a piston after a glide); nothing for a motor."""
-        return as_sets(self.kind.restart()) if self.engine_off else []
+        return as_sets(self.propulsion.plant.restart()) if self.engine_off else []
 
 
 @dataclass
@@ -221,8 +221,8 @@ def _cruise(seg: CruiseSegment, f: _PlanState, sets: list[Set]) -> _Built:
                      f.energy_out()]
         else:
             limit = seg.max_time_s or DEFAULT_RESERVE_MAX_S
-            what = f"until {seg.reserve_fraction:.0%} of the usable {f.kind.energy_word} remained"
-            ends.append(EndTest("ok", condition(*f.kind.reserve_reached(ac.spec, seg.reserve_fraction)), what))
+            what = f"until {seg.reserve_fraction:.0%} of the usable {f.propulsion.store.energy_word} remained"
+            ends.append(EndTest("ok", condition(*f.propulsion.store.reserve_reached(seg.reserve_fraction)), what))
         sets.append(timer(limit, f.dt))
         ends.append(time_is_up("time_limit", f"did not reach its end in {limit:g} s"))
     return _Built([Stage(tuple(sets), tuple(ends), limit)])
@@ -237,7 +237,7 @@ def _glide(seg: GlideSegment, f: _PlanState, sets: list[Set]) -> _Built:
     gamma_est = -math.atan((ac.aero.cd0 + ac.aero.k_induced * cl_v**2) / cl_v)  # tan(gamma) = -D/L
     f.notes.append(f"{seg.name}: path angle {math.degrees(gamma_est):.3f} deg from the book's polar at C_L "
                    f"{cl_v:.3f} as the attitude's feed-forward")
-    stop = as_sets(f.kind.stop())
+    stop = as_sets(f.propulsion.plant.stop())
     sets += [*throttle_fixed(k(0)), *stop]
     f.engine_off = f.engine_off or bool(stop)
     sets += [Set(p.AP_CL_HOLD_ON, k(0)), Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(v)),
@@ -319,7 +319,7 @@ BUILDERS: dict[type, Builder] = {
 def plan_flight(script: FlightTestScript, ac: Aircraft) -> FlightPlan:
     """The program of every segment of ``script`` for the generated aircraft ``ac``."""
     init = script.initial
-    f = _PlanState(ac, kind_of(ac.spec), DT_S, tas_mps=init.tas_mps, gamma_deg=init.gamma_deg)
+    f = _PlanState(ac, ac.propulsion, DT_S, tas_mps=init.tas_mps, gamma_deg=init.gamma_deg)
     programs: list[Program] = []
     for i, (seg, planned) in enumerate(zip(script.segments, _plan_altitudes(init, script.segments), strict=True)):
         f.index, f.start_m = i, planned.start_m

@@ -24,7 +24,7 @@ from ..autopilot import (
     design_gains,
 )
 from ..geometry import Geometry
-from ..propulsion import kind_of
+from ..propulsion import Propulsion
 from ..spec import AircraftSpec
 
 #: ISA troposphere (ISO 2533): sea-level temperature [K], lapse rate [K/m], and the density
@@ -40,14 +40,14 @@ ISA_SIGMA_TROPOPAUSE = (ISA_TROPOPAUSE_K / T0) ** ISA_DENSITY_EXPONENT
 ISA_STRATOSPHERE_SCALE_HEIGHT_M = R_AIR * ISA_TROPOPAUSE_K / u.G0
 
 
-def autopilot_plant(spec: AircraftSpec, aero: AeroModel, geometry: Geometry) -> AutopilotPlant:
+def autopilot_plant(spec: AircraftSpec, aero: AeroModel, geometry: Geometry, propulsion: Propulsion) -> AutopilotPlant:
     """The loop-design inputs, at the speed for (L/D)max (or 1.3 V_stall if faster) at sea level
     and gross weight: where the aircraft spends its cruise and climb."""
     w = geometry.gross_mass_kg * u.G0
     s = spec.wing.area_m2
     cl_design = min(math.sqrt(aero.cd0 / aero.k_induced), aero.cl_max / 1.3**2)
     v = math.sqrt(2 * w / (RHO_SEA_LEVEL * s * cl_design))
-    max_thrust = kind_of(spec).max_thrust_n(spec, 0.0, v)  # propeller: eq. 4.5, T V = eta P; jet: T_SL
+    max_thrust = propulsion.max_thrust_n(0.0, v)  # propeller: eq. 4.5, T V = eta P; jet: T_SL
     return AutopilotPlant(
         mass_kg=geometry.gross_mass_kg,
         ixx_kgm2=geometry.ixx_kgm2,
@@ -73,11 +73,11 @@ def autopilot_plant(spec: AircraftSpec, aero: AeroModel, geometry: Geometry) -> 
     )
 
 
-def autopilot_system_xml(spec: AircraftSpec, aero: AeroModel, geometry: Geometry) -> str:
-    """The autopilot system file for a generated aircraft; a kind that flies the cruise-climb gets
-    its target altitude through the stratosphere too."""
-    return autopilot_xml(design_gains(autopilot_plant(spec, aero, geometry)), spec.wing.area_m2,
-                         stratosphere=kind_of(spec).flies_cruise_climb)
+def autopilot_system_xml(spec: AircraftSpec, aero: AeroModel, geometry: Geometry, propulsion: Propulsion) -> str:
+    """The autopilot system file for a generated aircraft; a propulsion that flies the cruise-climb
+    gets its target altitude through the stratosphere too."""
+    return autopilot_xml(design_gains(autopilot_plant(spec, aero, geometry, propulsion)), spec.wing.area_m2,
+                         stratosphere=propulsion.thruster.flies_cruise_climb)
 
 
 def _cruise_climb_altitude_xml(stratosphere: bool) -> str:

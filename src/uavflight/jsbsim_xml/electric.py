@@ -1,5 +1,5 @@
-"""JSBSim files of an electric aircraft (:mod:`uavflight.propulsion.electric`): the FGElectric motor
-and its power system, ``Systems/<name>_power.xml``.
+"""JSBSim files of an electric aircraft (:mod:`uavflight.propulsion.motor`,
+:mod:`uavflight.propulsion.battery`): the FGElectric motor and its power system, ``Systems/<name>_power.xml``.
 
 Throttle
     The common channel (:func:`uavflight.jsbsim_xml.propulsion.throttle_channel`) times the
@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 
 from ..propulsion.battery import CHARGE_CAP_FRACTION
-from ..propulsion.electric import (
+from ..propulsion.bus import (
     BATTERY_AVAILABLE,
     BATTERY_HOLD,
     BATTERY_RESET,
@@ -52,9 +52,8 @@ from ..propulsion.electric import (
     STATE_OF_CHARGE,
     VOLTAGE_LIMITED_S,
     VOLTAGE_V,
-    CatalogueModel,
-    ElectricPropulsion,
 )
+from ..propulsion.motor import CatalogueModel, ElectricPropulsion
 from ..spec import AircraftSpec
 from ..units import HORSEPOWER, HOUR, WATT_HOUR
 from .propulsion import (

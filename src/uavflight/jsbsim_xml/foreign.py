@@ -49,10 +49,12 @@ import numpy as np
 
 from .. import units as u
 from ..errors import UavflightError
-from ..propulsion.piston import FGPISTON_MIXTURE_REFERENCE_PA
+from ..propulsion.kinds import PISTON, TURBOJET, Kind
+from ..propulsion.piston import FGPISTON_MIXTURE_REFERENCE_PA, PistonEngine
 from ..propulsion.propeller import JSBSIM_STEADY_STATE_DT_S, STEADY_STATE_LAMBDA_DT
-from ..propulsion.turbojet import CUTOFF as JET_CUTOFF
-from ..propulsion.turbojet import CUTOFF_CMD as JET_CUTOFF_CMD
+from ..propulsion.turbine import CUTOFF as JET_CUTOFF
+from ..propulsion.turbine import CUTOFF_CMD as JET_CUTOFF_CMD
+from ..propulsion.turbine import Turbine
 
 AUTOPILOT_FILE = "uavflight-autopilot"
 INTERFACE_FILE = "uavflight-interface"
@@ -93,7 +95,8 @@ _FORCE = {"LBS": u.POUND_FORCE, "N": 1.0}
 
 
 #: (engine file's root element, thruster's) -> the uavflight propulsion kind it is flown as
-FLYABLE_ENGINES = {("piston_engine", "propeller"): "piston", ("turbine_engine", "direct"): "turbojet"}
+FLYABLE_ENGINES: dict[tuple[str, str], Kind] = {("piston_engine", "propeller"): PISTON,
+                                                ("turbine_engine", "direct"): TURBOJET}
 _WHY_NOT = {
     "turboprop_engine": " (FGTurboProp: its start sequence, condition lever and the propeller it governs "
                         "are not driven by uavflight)",
@@ -125,9 +128,10 @@ class ForeignEngine:
     mil_thrust_n: float = 0.0  # a turbine's <milthrust>, sea-level static at full dry throttle [N]
 
     @property
-    def kind(self) -> str:
-        """The uavflight propulsion kind this engine is flown as (``piston``, ``turbojet``)."""
-        return FLYABLE_ENGINES.get((self.engine_type, self.thruster_type), self.engine_type)
+    def kind(self) -> Kind | None:
+        """The uavflight propulsion kind this engine is flown as (piston, turbojet); None for one
+        uavflight does not fly (:func:`read_model` refuses it)."""
+        return FLYABLE_ENGINES.get((self.engine_type, self.thruster_type))
 
 
 @dataclass(frozen=True)
@@ -159,9 +163,11 @@ class ForeignModel:
         return str(self.xml_path)
 
     @property
-    def kind(self) -> str:
+    def kind(self) -> Kind:
         """The uavflight propulsion kind its engines are flown as (one for all: :func:`read_model`)."""
-        return self.engines[0].kind
+        kind = self.engines[0].kind
+        assert kind is not None  # read_model refuses an engine it cannot fly
+        return kind
 
 
 def default_root() -> Path:
@@ -435,7 +441,7 @@ def governed_propeller(path: Path, engine: ForeignEngine, lever: float = PROPELL
 
 
 def interface_xml(n_engines: int, fcs_reads_throttle: bool, governed: tuple[int, ...] = (),
-                  retract_gear: bool = False, kind: str = "piston") -> str:
+                  retract_gear: bool = False, kind: Kind = PISTON) -> str:
     """``Systems/uavflight-interface.xml``: the autopilot summed into the controls, the propeller
     lever of the ``governed`` engines (constant-speed propellers), the gear up for a model with
     retractable gear (FGFCS starts with it down), and the kind's power-system properties from
@@ -446,7 +452,8 @@ def interface_xml(n_engines: int, fcs_reads_throttle: bool, governed: tuple[int,
       <clipto><min>-1</min><max>1</max></clipto>
     </fcs_function>""" for pilot, wrapped, ap in CONTROLS)
     flows = "".join(f"<property>propulsion/engine[{i}]/fuel-flow-rate-pps</property>" for i in range(n_engines))
-    if kind == "turbojet":
+    turbine, piston = issubclass(kind.plant, Turbine), issubclass(kind.plant, PistonEngine)
+    if turbine:
         # FGTurbine's fuel flow is thrust x its corrected TSFC (FGTurbine::Run, the running phase; the
         # idle floor aside), exposed as propulsion/engine[i]/tsfc [lb/(lbf h)]; its fuel-flow-rate-pps
         # is only updated as fuel is consumed, so it reads 0 right after a trim
@@ -463,7 +470,7 @@ def interface_xml(n_engines: int, fcs_reads_throttle: bool, governed: tuple[int,
     # figures were set at) at every altitude, the leaning a pilot does by hand. The mixture command
     # (1 after the start) scales it, so a command of 0 still cuts the engine.
     per_psf = u.PSF / FGPISTON_MIXTURE_REFERENCE_PA
-    mixtures = "" if kind != "piston" else "".join(f"""
+    mixtures = "" if not piston else "".join(f"""
     <fcs_function name="ap/mixture-pos-{i}">
       <function><product><value>{per_psf:.10g}</value><property>atmosphere/P-psf</property>
         <property>fcs/mixture-cmd-norm</property></product></function>
@@ -481,11 +488,11 @@ def interface_xml(n_engines: int, fcs_reads_throttle: bool, governed: tuple[int,
     lever_prop = f'\n  <property value="{PROPELLER_LEVER:g}">{PROPELLER_LEVER_PROP}</property>' if governed else ""
     # a jet's cut-off, written to FGPropulsion every frame: FGTurbine clears a cut-off written once
     # as it leaves its trim phase (the generated turbojet's power system does the same)
-    cutoff = "" if kind != "turbojet" else f"""
+    cutoff = "" if not turbine else f"""
     <fcs_function name="ap/cutoff">
       <function><property>{JET_CUTOFF}</property></function>
       <output>{JET_CUTOFF_CMD}</output></fcs_function>"""
-    if kind == "turbojet":
+    if turbine:
         lever_prop += f'\n  <property value="0">{JET_CUTOFF}</property>'
 
     # the clean configuration of a flight test: the gear commanded up, and its position with it so

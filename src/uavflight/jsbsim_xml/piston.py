@@ -27,6 +27,7 @@ FGPiston's inputs, which JSBSim reads only in its own units, are converted with
 
 from __future__ import annotations
 
+from ..propulsion.parts import FUEL_AVAILABLE, FUEL_FLOW_KGPS
 from ..propulsion.piston import (
     BEST_POWER_FUEL_AIR,
     GAGG_FERRAR_A,
@@ -38,7 +39,6 @@ from ..propulsion.piston import (
     friction_power_w,
     piston_power_w,
 )
-from ..propulsion.protocol import FUEL_AVAILABLE, FUEL_FLOW_KGPS
 from ..spec import AircraftSpec
 from ..units import (
     HORSEPOWER,

@@ -1,8 +1,8 @@
 """JSBSim propulsion files: the parts every propeller-driven kind shares, and the dispatch to the
 kind's own writer.
 
-:func:`propulsion_xml` asks the spec's propulsion kind (:func:`uavflight.propulsion.kind_of`) for
-its models and for the module that writes its engine and its power system
+:func:`propulsion_xml` hands the aircraft's built propulsion (:func:`uavflight.propulsion.build_propulsion`)
+to the module that writes its engine and its power system
 (:mod:`uavflight.jsbsim_xml.piston`, :mod:`uavflight.jsbsim_xml.electric`); that module uses the
 common parts here:
 
@@ -29,8 +29,9 @@ import importlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..propulsion import JSBSIM_STEADY_STATE_DT_S, PropellerModel, build_propulsion, kind_of
-from ..propulsion.protocol import FUEL_AVAILABLE, FUEL_FLOW_KGPS
+from ..propulsion import Propulsion
+from ..propulsion.parts import FUEL_AVAILABLE, FUEL_FLOW_KGPS
+from ..propulsion.propeller import JSBSIM_STEADY_STATE_DT_S, PropellerModel
 from ..spec import AircraftSpec
 from ..units import POUND_MASS
 
@@ -262,25 +263,21 @@ def propeller_header(p: PropellerModel) -> list[str]:
     ] if p.constant_speed else [])
 
 
-def propulsion_xml(spec: AircraftSpec, engine_location_m: Vec3, thrust_location_m: Vec3,
+def propulsion_xml(spec: AircraftSpec, propulsion: Propulsion, thrust_location_m: Vec3,
                    tank_location_m: Vec3) -> PropulsionXml:
     """The propulsion element, engine/propeller/system files and header lines for ``spec``,
-    written by its kind's writer (``kind.xml_writer``).
+    written by its kind's writer (``propulsion.xml_writer``) from the built models.
 
     Parameters
     ----------
     spec
         A validated aircraft spec.
-    engine_location_m, thrust_location_m, tank_location_m
+    propulsion
+        Its built propulsion (:func:`uavflight.propulsion.build_propulsion`).
+    thrust_location_m, tank_location_m
         JSBSim structural-frame positions (x aft, y right, z up) [m]. JSBSim ignores an engine's
-        own location (forces act at the thruster), so ``engine_location_m`` is not written.
-
-    Raises
-    ------
-    GenerationError
-        If the propeller or engine cannot be designed (see :func:`uavflight.propulsion.design_propeller`).
+        own location (forces act at the thruster), so no engine location is written.
     """
-    kind = kind_of(spec)
-    # the writer reads the kind's models, so the kind names it and it is imported here, not by the kind
-    writer = importlib.import_module(kind.xml_writer)
-    return writer.write(spec, build_propulsion(spec), thrust_location_m, tank_location_m)
+    # the writer reads the models, so the propulsion names it and it is imported here, not by the models
+    writer = importlib.import_module(propulsion.xml_writer)
+    return writer.write(spec, propulsion.model, thrust_location_m, tank_location_m)

@@ -1,4 +1,4 @@
-"""JSBSim files of a turbojet aircraft (:mod:`uavflight.propulsion.turbojet`): the FGTurbine engine
+"""JSBSim files of a turbojet aircraft (:mod:`uavflight.propulsion.turbine`): the FGTurbine engine
 on a direct thruster, and its power system, ``Systems/<name>_power.xml``.
 
 Thrust
@@ -19,8 +19,8 @@ Throttle
 
 from __future__ import annotations
 
-from ..propulsion.protocol import FUEL_AVAILABLE
-from ..propulsion.turbojet import (
+from ..propulsion.parts import FUEL_AVAILABLE
+from ..propulsion.turbine import (
     CUTOFF,
     CUTOFF_CMD,
     MATTINGLY_SQRT_MACH,

@@ -38,12 +38,40 @@ Peukert
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from typing import ClassVar
 
 import numpy as np
 
 from ..spec.electric import CatalogueBattery, Discharge, Motor
 from ..units import HOUR
+from .bus import (
+    BATTERY_HOLD,
+    BATTERY_RESET,
+    C_RATE,
+    CATALOGUE_FLAG,
+    CHARGE_SPENT_AH,
+    CHARGE_USED_AH,
+    CHEMICAL_ENERGY_J,
+    COPPER_LOSS_J,
+    CURRENT_A,
+    CUTOFF,
+    ENERGY_USED_J,
+    MORE_COUNTERS,
+    MOTOR_CURRENT_A,
+    MOTOR_LIMIT,
+    MOTOR_LIMITED_S,
+    MOTOR_SHAFT_ENERGY_J,
+    NO_LOAD_LOSS_J,
+    OPEN_CIRCUIT_V,
+    PACK_HEAT_J,
+    PACK_LIMITED_S,
+    POWER_DRAWN_W,
+    STATE_OF_CHARGE,
+    VOLTAGE_LIMITED_S,
+    VOLTAGE_V,
+)
+from .parts import EndCondition, History, LegDraw, RecordedChannel, Sets
 
 #: Each chemistry's typical cell discharge curve at 0.2 C, as Tremblay & Dessaint read one (full
 #: voltage, end of the exponential zone, end of the nominal zone) [V, -]. Estimates from the shape
@@ -253,3 +281,191 @@ def limit_power_w(motor: Motor, pack: DischargeModel, max_battery_current_a: flo
     """The most shaft power the motor gives at a speed [rad/s]: the lowest torque limit x omega [W]."""
     lim = min(torque_limits_nm(motor, pack, max_battery_current_a, cutoff_v, motor_omega_radps, charge_ah).values())
     return max(lim, 0.0) * motor_omega_radps
+
+
+# =============================================================================================
+# The store: an ideal pack, or a catalogue pack through its motor controller
+# =============================================================================================
+
+
+@dataclass(frozen=True)
+class BatteryFigures:
+    """What a cruise leg drew from a battery."""
+
+    #: battery energy counted by the battery [J]
+    energy_used_j: float
+    #: integral of the drawn battery power [J]
+    battery_energy_j: float
+    #: time-mean drag power D V [W]
+    mean_drag_power_w: float
+
+
+@dataclass(frozen=True)
+class CatalogueFigures(BatteryFigures):
+    """What a cruise leg drew from a catalogue pack, and where its energy went."""
+
+    #: the pack's charge counted by its system [A h]
+    charge_used_ah: float
+    #: the integral of the recorded battery current [A h]
+    charge_integral_ah: float
+    #: the pack's open-circuit energy, int(V_oc I_b) [J]
+    chemical_energy_j: float
+    #: the pack's heat, int(I_b^2 R_b) [J]
+    pack_heat_j: float
+    #: the motor's winding loss, int(I^2 R_m) [J]
+    motor_copper_loss_j: float
+    #: the motor's no-load loss, int(E I_n) [J]
+    motor_no_load_loss_j: float
+    #: the motor's shaft energy, int(J omega) [J]
+    motor_shaft_energy_j: float
+    #: time-mean battery current [A]
+    mean_battery_current_a: float
+    #: terminal voltage at the end of the leg [V]
+    end_voltage_v: float
+    #: time the motor's, the pack's current limit and full duty held [s]
+    motor_limited_s: float
+    pack_limited_s: float
+    voltage_limited_s: float
+
+
+@dataclass(frozen=True)
+class BatteryPack:
+    """What every generated battery shares as a store (:class:`uavflight.propulsion.parts.EnergyStore`):
+    its counters (held while JSBSim trims, reset after), its recorded channels and what a flown
+    segment drew. JSBSim's trim runs the systems on every iteration (``FGTrim::DoTrim``,
+    src/initialization/FGTrim.cpp), so the counter is held through a trim and reset after it."""
+
+    usable: float  # energy the leg may draw [J]
+    energy_word: ClassVar[str] = "energy"
+    stored_energy_word: ClassVar[str] = "battery energy"
+    energy_out_message: ClassVar[str] = "the usable battery energy ran out"
+    counter_prop: ClassVar[str | None] = ENERGY_USED_J
+    more_counter_props: ClassVar[tuple[str, ...]] = MORE_COUNTERS
+    reset_counters_prop: ClassVar[str | None] = BATTERY_RESET
+    fuel_flow_property: ClassVar[str | None] = None  # it burns nothing
+
+    @property
+    def channels(self) -> tuple[RecordedChannel, ...]:
+        """The battery's counter, state of charge, power, current and voltage; a catalogue pack's
+        charge, losses and limits (0 in an ideal power system)."""
+        return (
+            RecordedChannel("battery_energy_used_j", ENERGY_USED_J),
+            RecordedChannel("battery_state_of_charge", STATE_OF_CHARGE),
+            RecordedChannel("battery_power_w", POWER_DRAWN_W),
+            RecordedChannel("battery_current_a", CURRENT_A),
+            RecordedChannel("battery_voltage_v", VOLTAGE_V),
+            RecordedChannel("battery_charge_used_ah", CHARGE_USED_AH),
+            RecordedChannel("battery_open_circuit_v", OPEN_CIRCUIT_V),
+            RecordedChannel("battery_c_rate", C_RATE),
+            RecordedChannel("battery_cutoff", CUTOFF),
+            RecordedChannel("battery_chemical_energy_j", CHEMICAL_ENERGY_J),
+            RecordedChannel("battery_heat_j", PACK_HEAT_J),
+            RecordedChannel("motor_current_a", MOTOR_CURRENT_A),
+            RecordedChannel("motor_limit", MOTOR_LIMIT),
+            RecordedChannel("motor_copper_loss_j", COPPER_LOSS_J),
+            RecordedChannel("motor_no_load_loss_j", NO_LOAD_LOSS_J),
+            RecordedChannel("motor_shaft_energy_j", MOTOR_SHAFT_ENERGY_J),
+            RecordedChannel("motor_limited_s", MOTOR_LIMITED_S),
+            RecordedChannel("pack_limited_s", PACK_LIMITED_S),
+            RecordedChannel("voltage_limited_s", VOLTAGE_LIMITED_S),
+            RecordedChannel("battery_catalogue", CATALOGUE_FLAG),
+        )
+
+    def hold_counters(self, hold: bool) -> Sets:
+        """The battery counter held (1) or counting (0)."""
+        return ((BATTERY_HOLD, 1.0 if hold else 0.0),)
+
+    def energy_figures(self, history: History) -> dict[str, float]:
+        """The battery energy drawn over a flown segment [J]."""
+        used = history["battery_energy_used_j"]
+        return {"energy_used_j": float(used[-1] - used[0])}
+
+    def climb_limit_figures(self, history: History) -> dict[str, float]:
+        """Nothing: an ideal power system has no limits."""
+        return {}
+
+    def cruise_figures(self, history: History, time_s: np.ndarray, lift_to_drag: np.ndarray
+                       ) -> tuple[BatteryFigures, float]:
+        """The energy the battery counted and the integral of the drawn power [J], the mean drag
+        power D V [W], and the time-mean L/D (the weight is constant) [-]."""
+        h, t = history, time_s
+        return BatteryFigures(
+            energy_used_j=float(h["battery_energy_used_j"][-1] - h["battery_energy_used_j"][0]),
+            battery_energy_j=float(np.trapezoid(h["battery_power_w"], t)),
+            mean_drag_power_w=float(np.trapezoid(h["drag_n"] * h["tas_mps"], t) / t[-1]),
+        ), float(np.trapezoid(lift_to_drag, t) / t[-1])
+
+
+@dataclass(frozen=True)
+class IdealPack(BatteryPack):
+    """An ideal pack at its nominal voltage: energy used = the integral of the power drawn (shaft
+    power / motor efficiency, plus the payload's); the leg ends when the usable energy is used."""
+
+    def energy_out(self) -> EndCondition:
+        """The usable energy is used [J]."""
+        return (ENERGY_USED_J, "ge", self.usable)
+
+    def reserve_reached(self, fraction: float) -> EndCondition:
+        """``fraction`` of the usable energy is left [J]."""
+        return (ENERGY_USED_J, "ge", self.usable * (1.0 - fraction))
+
+    def leg_draw(self) -> LegDraw:
+        """The usable battery energy, drawn at the battery's power; the ideal battery's draw does
+        not depend on what is left (shaft power over a constant motor efficiency), so nothing needs
+        setting along it, and its counter restarts after every trim."""
+        return LegDraw(usable=self.usable, rate="battery_power_w", sets=lambda left_j: (),
+                       used="battery_energy_used_j", weight_changes=False)
+
+
+@dataclass(frozen=True)
+class CataloguePack(BatteryPack):
+    """A catalogue pack (Tremblay-Dessaint discharge) behind its motor's controller: the leg ends at
+    the cut-off voltage (latched by the power system)."""
+
+    capacity_ah: float = 0.0  # nominal capacity [A h]
+
+    def energy_out(self) -> EndCondition:
+        """The pack is at its cut-off voltage (latched) [-]."""
+        return (CUTOFF, "ge", 0.5)
+
+    def reserve_reached(self, fraction: float) -> EndCondition:
+        """``fraction`` of the capacity is left, or the cut-off is reached [A h]."""
+        return (CHARGE_SPENT_AH, "ge", self.capacity_ah * (1.0 - fraction))
+
+    def leg_draw(self) -> None:
+        """None: the voltage sags with the charge drawn and the leg ends at the cut-off voltage,
+        which a trim at a set charge does not reach (the leg is flown)."""
+        return None
+
+    def climb_limit_figures(self, history: History) -> dict[str, float]:
+        """The catalogue motor's time at each of its limits over a climb [s]."""
+        h = history
+        if len(h) < 2 or "battery_catalogue" not in h or h["battery_catalogue"][-1] < 0.5:
+            return {}
+        return {k: float(h[k][-1] - h[k][0]) for k in ("motor_limited_s", "pack_limited_s", "voltage_limited_s")}
+
+    def cruise_figures(self, history: History, time_s: np.ndarray, lift_to_drag: np.ndarray
+                       ) -> tuple[BatteryFigures, float]:
+        """The ideal pack's figures, and the pack's charge (counted and integrated from the current),
+        the losses and the time at the limits."""
+        h, t = history, time_s
+        base, ld = super().cruise_figures(history, time_s, lift_to_drag)
+        if "battery_catalogue" in h and h["battery_catalogue"][-1] > 0.5:
+            def delta(k: str) -> float:
+                return float(h[k][-1] - h[k][0])
+            return CatalogueFigures(
+                **{f.name: getattr(base, f.name) for f in fields(base)},
+                charge_used_ah=delta("battery_charge_used_ah"),
+                charge_integral_ah=float(np.trapezoid(h["battery_current_a"], t) / HOUR),
+                chemical_energy_j=delta("battery_chemical_energy_j"),
+                pack_heat_j=delta("battery_heat_j"),
+                motor_copper_loss_j=delta("motor_copper_loss_j"),
+                motor_no_load_loss_j=delta("motor_no_load_loss_j"),
+                motor_shaft_energy_j=delta("motor_shaft_energy_j"),
+                mean_battery_current_a=float(np.trapezoid(h["battery_current_a"], t) / t[-1]),
+                end_voltage_v=float(h["battery_voltage_v"][-1]),
+                motor_limited_s=delta("motor_limited_s"),
+                pack_limited_s=delta("pack_limited_s"),
+                voltage_limited_s=delta("voltage_limited_s"),
+            ), ld
+        return base, ld

@@ -1,5 +1,6 @@
-"""The piston kind: JSBSim's FGPiston engine and its fuel, and what the spec, the flight, the book
-and the report mean by them.
+"""The piston engine, a power plant: JSBSim's FGPiston, its fuel consumption, and what the spec,
+the flight and the book mean by them. The piston kind is this engine with the fuel tanks
+(:mod:`uavflight.propulsion.tanks`) and the propeller (:mod:`uavflight.propulsion.propeller`).
 
 Spec section
     ``propulsion: {type: piston, max_power_w, propeller, sfc_kg_per_kwh, rated_rpm?, gear_ratio?}``
@@ -20,7 +21,7 @@ Fuel
     spec's ``sfc_kg_per_kwh`` at every power.
 Flying
     The engine starts after ``run_ic`` with the mixture rich, the magnetos on and JSBSim's
-    instant start (:meth:`Piston.start`); a glide switches the ignition off and the propeller
+    instant start (:meth:`PistonEngine.start`); a glide switches the ignition off and the propeller
     windmills the stopped engine against its friction.
 Book
     The book's c (eq. 4.7) and Gagg-Ferrar lapse (:class:`PistonBook`): Breguet range (eq. 4.12)
@@ -35,6 +36,7 @@ W. T. Gagg and L. J. Ferrar, NACA TN 483 (1934), the power lapse.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -55,33 +57,21 @@ from ..units import (
     KILOGRAM_PER_KILOWATT_HOUR,
     KILOWATT_HOUR,
     POUND_PER_HORSEPOWER_HOUR,
-    sfc_per_m_from_kg_per_kwh,
 )
-from .propeller import (
-    PropellerDrivenKind,
-    PropellerModel,
-    design_propeller,
-    propeller_driven_rows,
-    thrust_inclination_factors,
-    with_steady_state_inertia,
-)
-from .protocol import (
-    FUEL_FLOW_KGPS,
+from .parts import (
     MAGNETO_CMD,
     MIXTURE_CMD,
     SET_RUNNING,
     THROTTLE_CMD,
+    BookAirframe,
     BookRangeEndurance,
-    CruiseRow,
-    FuelBurning,
-    RangeChart,
-    RecordedChannel,
+    History,
     Sets,
 )
+from .propeller import PropellerModel, design_propeller, with_steady_state_inertia
+from .tanks import FuelFigures
 
 if TYPE_CHECKING:
-    from ..predict import BookAircraft, BookPrediction
-    from ..results import CruiseFigures, FlightResult, TimeHistory
     from ..spec import AircraftSpec
 
 # --- piston engine (FGPiston parameter choices) ---------------------------------------------
@@ -114,11 +104,6 @@ IGNITION_ON = "systems/engine/ignition-on"
 #: FGPiston's static friction, which the power system sets to the motoring friction while the
 #: engine is stopped with its ignition off or its fuel out [HP].
 STOPPED_FRICTION_HP = "propulsion/engine/friction-hp"
-
-# --- tolerances of the cruise comparison, each with its physical reason ----------------------
-TOL_RANGE = 0.01  # Breguet with as-flown averages: quasi-steady cruise, T = D, L = W
-TOL_FUEL = 0.01  # the same flight, eq. 4.12 solved for the final weight
-TOL_ENDURANCE = 0.015  # as range, plus the speed falling with weight at constant C_L
 
 
 # =============================================================================================
@@ -346,7 +331,7 @@ def ignition(on: bool) -> Sets:
     JSBSim's magnetos (both, or off) and the power system's record of them; switching on also
     clears the stopped engine's friction at once, because a trim may run the engine's steady state
     before any system sees the ignition on. Starting the engine (``propulsion/set-running``) is
-    :meth:`Piston.start`'s and :meth:`Piston.restart`'s.
+    :meth:`PistonEngine.start`'s and :meth:`PistonEngine.restart`'s.
     """
     if on:
         return ((MAGNETO_CMD, 3.0), (IGNITION_ON, 1.0), (STOPPED_FRICTION_HP, 0.0))
@@ -387,11 +372,11 @@ class PistonBook:
         (:func:`uavflight.book.piston_power_lapse` or :func:`uavflight.book.density_ratio_power_lapse`) [-]."""
         return BOOK_POWER_LAPSES[self.lapse][0](sigma)
 
-    def power_available_w(self, a: BookAircraft, altitude_m: float, tas_mps):
+    def power_available_w(self, a: BookAirframe, altitude_m: float, tas_mps):
         """P_A = eta P_e at full throttle, constant with speed (eq. 4.5) [W]."""
         return book.power_available(a.propeller_efficiency, a.shaft_power_w(altitude_m))
 
-    def range_endurance(self, a: BookAircraft, density_kgm3: float, cl_min_power: float,
+    def range_endurance(self, a: BookAirframe, density_kgm3: float, cl_min_power: float,
                         max_lift_to_drag: float, speed_max_lift_to_drag_mps: float) -> BookRangeEndurance:
         """Breguet range at (L/D)max (eq. 4.12) and endurance at ``cl_min_power`` (max C_L^1.5/C_D),
         the weight falling from take-off to zero-fuel at constant altitude."""
@@ -405,41 +390,20 @@ class PistonBook:
                                   "constant altitude")
 
 
-def _fine(*xs: Any) -> bool:
-    return all(isinstance(x, int | float) and math.isfinite(x) for x in xs)
-
-
 # =============================================================================================
-# The kind
+# The power plant
 # =============================================================================================
 
 
-class Piston(FuelBurning, PropellerDrivenKind):
-    """The piston kind (see the module's docstring); :data:`PISTON` is the one instance."""
+@dataclass(frozen=True)
+class PistonEngine:
+    """The piston engine as a power plant (:class:`uavflight.propulsion.parts.PowerPlant`): FGPiston,
+    started after ``run_ic`` and stopped for a glide by its ignition, burning the spec's brake SFC."""
 
-    kind = "piston"
-    section = PistonSection
-    xml_writer = "uavflight.jsbsim_xml.piston"
-    spinup_s = 0.0  # JSBSim's instant start runs the engine at once
-    counter_prop = None  # the fuel is JSBSim's tank: a trim neither burns nor resets it
-    reset_counters_prop = None
-    energy_word = "fuel"
-    stored_energy_word = "fuel"
-    energy_out_message = "the fuel ran out"
-    starts_running = True
-    fuel_flow_property = FUEL_FLOW_KGPS
-
-    # ------------------------------------------------------------------ models
-
-    def build(self, spec: AircraftSpec) -> PistonPropulsion:
-        return build_piston_propulsion(spec)
-
-    # ------------------------------------------------------------------ flying
-
-    @property
-    def channels(self) -> tuple[RecordedChannel, ...]:
-        """Recorded beside the standard channels (which hold the fuel left, ``fuel_kg``)."""
-        return (RecordedChannel("fuel_flow_kgps", FUEL_FLOW_KGPS),)
+    engine: PistonEngineModel | None  # the generated FGPiston's (None: a JSBSim model's own engine)
+    sfc_kg_per_kwh: float  # the book's c, which the generated fuel system burns [kg/kWh]
+    spinup_s: ClassVar[float] = 0.0  # JSBSim's instant start runs the engine at once
+    starts_running: ClassVar[bool] = True
 
     def start(self, throttle: float) -> Sets:
         """After ``run_ic`` (engine settings made before it are lost: ``docs/jsbsim-behaviour.md``,
@@ -458,100 +422,13 @@ class Piston(FuelBurning, PropellerDrivenKind):
         """Power off for a glide: the ignition off; the propeller windmills the stopped engine."""
         return ignition(False)
 
-    def cruise_energy_figures(self, history: TimeHistory, time_s: np.ndarray, shaft_energy_j: float,
-                              lift_to_drag: np.ndarray) -> dict[str, float]:
-        """The fuel burnt, the as-flown c = fuel weight / int(P_e) (eq. 4.7 integrated) [1/m], and
-        L/D weighted by d(ln W), the weighting under which eq. 4.12 with a constant L/D reproduces
-        the integral."""
-        fuel_used = float(history["fuel_kg"][0] - history["fuel_kg"][-1])
-        fig = {"fuel_used_kg": fuel_used,
-               "sfc_per_m": fuel_used * G0 / shaft_energy_j if shaft_energy_j > 0 else math.nan}
-        ln_w = np.log(history["weight_n"])
-        d_ln_w = -np.diff(ln_w)
-        mid = 0.5 * (lift_to_drag[1:] + lift_to_drag[:-1])
-        fig["lift_to_drag"] = float(np.sum(mid * d_ln_w) / np.sum(d_ln_w)) if np.sum(d_ln_w) > 0 \
-            else float(np.mean(lift_to_drag))
-        return fig
+    def draw_rate(self, output: float, tas_mps: float) -> float:
+        """Fuel flow for a shaft power ``output`` [W] at the spec's c (eq. 4.7 / g) [kg/s]."""
+        return self.sfc_kg_per_kwh * KILOGRAM_PER_KILOWATT_HOUR * output
 
-    def endurance_estimate_s(self, spec: AircraftSpec, shaft_power_w: float) -> float:
-        """The book's endurance with the spec's c and fuel at a constant shaft power [W] [s]."""
-        return spec.mass.fuel_kg / (spec.propulsion.sfc_kg_per_kwh * KILOGRAM_PER_KILOWATT_HOUR * shaft_power_w)
-
-    # ------------------------------------------------------------------ book
-
-    def book_propulsion(self, spec: AircraftSpec) -> PistonBook:
-        return PistonBook(sfc_per_m=sfc_per_m_from_kg_per_kwh(spec.propulsion.sfc_kg_per_kwh),
-                          lapse=spec.propulsion.power_lapse)
-
-    # ------------------------------------------------------------------ comparison
-
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
-                           spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]:
-        """Range, fuel for the distance and endurance of a cruise leg: the Breguet forms with the
-        spec's eta and c, and with the eta, c, L/D and weights flown."""
-        f = figures
-        # a piston cruise's figures always carry its fuel and c (cruise_energy_figures gives them)
-        assert f.sfc_per_m is not None and f.fuel_used_kg is not None
-        c_spec = book_ac.propulsion.sfc_per_m
-        w0, w1 = f.weight_start_n, f.weight_end_n
-        eta, c, ld = f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag
-        cl = f.cl_mean
-        cd_spec = book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency)
-        ld_spec = cl / cd_spec
-        r_spec = book.breguet_range_propeller(book_ac.propeller_efficiency, c_spec, ld_spec, w0, w1)
-        # the thrust line inclined to the path: T cos(alpha) = D, and the wing carries W - T sin(alpha)
-        # (the share lam of the mean weight), so P = D V / (eta cos alpha), D = (1 - lam) W / (L/D), and
-        # V = sqrt(2 (1 - lam) W / (rho S C_L)) at the C_L flown
-        path, lam, inclination = thrust_inclination_factors(f, eta)
-        r_af = book.breguet_range_propeller(eta, c, ld, w0, w1) * path / (1 - lam)
-        note = (f"as flown eta = {eta:.4f}, c = {c:.4g} 1/m ({c / c_spec:.4f} x spec), L/D = {ld:.3f} "
-                f"(book polar {ld_spec:.3f}); W {w0:.1f} -> {w1:.1f} N. The as-flown Breguet uses averages "
-                f"of quantities that drift as the weight falls{inclination}")
-        # fuel for the distance flown, eq. 4.12 solved for W_final
-        w1_af = w0 * math.exp(-f.range_m * c * (1 - lam) / (eta * path * ld))
-        w1_spec = w0 * math.exp(-f.range_m * c_spec / (book_ac.propeller_efficiency * ld_spec))
-        g = G0  # JSBSim's inertia/weight-lbs is m g0
-        rho = f.density_kgm3
-        s = book_ac.wing_area_m2
-        cd_af = cl / ld
-        e_spec = book.endurance_propeller(book_ac.propeller_efficiency, c_spec, cl, cd_spec, rho, s, w0, w1)
-        e_af = book.endurance_propeller(eta, c, cl, cd_af, rho, s, w0, w1) * path / (1 - lam) ** 1.5
-        return (
-            CruiseRow("range", "m", f.range_m, float(r_spec), float(r_af), TOL_RANGE, note + spec_note,
-                      spec_tolerance),
-            CruiseRow("fuel burned", "kg", f.fuel_used_kg, (w0 - w1_spec) / g, (w0 - w1_af) / g, TOL_FUEL,
-                      "fuel eq. 4.12 needs to fly the simulated distance" + spec_note, spec_tolerance),
-            CruiseRow("endurance", "s", f.endurance_s, float(e_spec), float(e_af), TOL_ENDURANCE,
-                      "constant altitude and C_L: the speed falls as sqrt(W) while fuel burns" + spec_note,
-                      spec_tolerance),
-        )
-
-    # ------------------------------------------------------------------ report
-
-    def spec_rows(self, spec: AircraftSpec, num: Callable[[float], str]) -> list[tuple[str, str]]:
-        p = spec.propulsion
-        return [*propeller_driven_rows(p, self.kind, num),
-                ("specific fuel consumption c", f"{num(p.sfc_kg_per_kwh)} kg/kWh"),
-                ("book power lapse", BOOK_POWER_LAPSES[p.power_lapse][1].removeprefix("power lapse: "))]
-
-    def range_chart(self, cruise: FlightResult | None, book_ac: BookAircraft,
-                    prediction: BookPrediction) -> RangeChart:
-        """Breguet range against W_final/W_takeoff with the eta, c and L/D flown in the cruise, or
-        with the spec's when the cruise gave none."""
-        f = cruise.cruise_figures if cruise is not None else None
-        if cruise is not None and cruise.ok and f is not None and f.sfc_per_m is not None \
-                and _fine(f.propeller_efficiency, f.sfc_per_m, f.lift_to_drag, f.range_m, f.weight_start_n,
-                          f.weight_end_n):
-            return RangeChart("Breguet range against W_final/W_takeoff (book fig. 4.4, eq. 4.12) with the eta, c "
-                              "and L/D flown in the cruise, the book's L/D 5-20 beside the aircraft's own; the star "
-                              "is the simulated range.",
-                              (f.lift_to_drag, f.propeller_efficiency, f.sfc_per_m, f.range_m,
-                               f.weight_end_n / f.weight_start_n))
-        why = "the cruise did not complete" if cruise is None or not cruise.ok else "cruise figures missing"
-        return RangeChart(f"Breguet range against W_final/W_takeoff (book fig. 4.4, eq. 4.12) with the spec's eta, "
-                          f"c and the book (L/D)max; {why}, so no simulated point.",
-                          (prediction.max_lift_to_drag, book_ac.propeller_efficiency, book_ac.propulsion.sfc_per_m))
-
-
-#: The piston kind.
-PISTON = Piston()
+    def with_consumption(self, drawn: FuelFigures, history: History, time_s: np.ndarray,
+                         shaft_energy_j: float) -> FuelFigures:
+        """The as-flown c = fuel weight / int(P_e), eq. 4.7 integrated [1/m]."""
+        fuel_used = drawn.fuel_used_kg
+        return dataclasses.replace(
+            drawn, sfc_per_m=fuel_used * G0 / shaft_energy_j if shaft_energy_j > 0 else math.nan)

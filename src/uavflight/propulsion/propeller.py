@@ -26,9 +26,10 @@ Constant speed
     The fixed-pitch design's blades at every blade angle of :data:`PITCH_RANGE_DEG` about its
     own, as FGPropeller's 2-D tables, with the governor at the rated rpm (:func:`_pitch_grid`,
     :func:`_governed_loop`).
-Thrust inclination
-    :func:`thrust_inclination_terms` and :func:`thrust_inclination_factors`: the as-flown book's
-    terms for the thrust line inclined to the path (eta along it, the weight the thrust carries).
+The thruster
+    :class:`PropellerThruster`, the part every propeller-driven kind composes with its power
+    plant: the landing gear's clearance, the thrust ceiling, the overspeed and the book's range
+    and endurance lift coefficients.
 Engine and propeller together
     :func:`with_steady_state_inertia` raises the propeller's inertia to what JSBSim trim's engine
     steady state needs with the kind's engine, and :func:`solve_operating_point` finds the rpm
@@ -47,25 +48,22 @@ W. F. Durand, *Aerodynamic Theory* vol. IV div. L (1935), Prandtl tip-loss facto
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq, least_squares
 
-from .. import book
 from ..atmosphere import isa
 from ..errors import GenerationError
-from .protocol import ADVANCE_CMD
+from .parts import ADVANCE_CMD
 
 if TYPE_CHECKING:
-    from ..results import CruiseFigures
     from ..spec import AircraftSpec
-    from ..spec.propeller import Propeller, PropellerDrivenSection
+    from ..spec.propeller import Propeller
 
 RHO_SEA_LEVEL = 1.225  # ISA sea-level density used for the design point [kg/m^3]
 SPEED_OF_SOUND_SEA_LEVEL = 340.294  # ISA sea-level speed of sound [m/s]
@@ -101,48 +99,51 @@ STEADY_STATE_SPEED_FRACTION = 0.5  # lowest airspeed checked, x the design speed
 
 
 # =============================================================================================
-# Report
+# The thruster
 # =============================================================================================
 
 
-def propeller_driven_rows(section: PropellerDrivenSection, kind: str, num: Callable[[float], str]
-                          ) -> list[tuple[str, str]]:
-    """The report's rows for the propeller-driven part of a spec, numbers shown by ``num``."""
-    return [
-        ("propulsion", f"{kind}, {num(section.max_power_w / 1000)} kW at sea level"),
-        ("propeller", f"{num(section.propeller.diameter_m)} m, eta {num(section.propeller.efficiency)}, "
-                      f"{section.propeller.kind.replace('_', ' ')}"),
-    ]
+@dataclass(frozen=True)
+class PropellerThruster:
+    """The propeller as a thruster (:class:`uavflight.propulsion.parts.Thruster`): its ground
+    clearance, its thrust ceiling (eq. 4.5), its overspeed and the propeller aircraft's range and
+    endurance C_L, for any power plant that turns it.
 
+    ``propeller`` is the designed blade-element model whose tables the generated files carry;
+    None for the propeller of a JSBSim model uavflight did not write (JSBSim flies its own file),
+    whose rated rpm and inertia are then the model's.
+    """
 
-class PropellerDrivenKind:
-    """What the piston and electric kinds share because a propeller turns on their shaft: the
-    propeller's ground clearance, its thrust ceiling (eq. 4.5), its overspeed, the book's power
-    constants and the propeller aircraft's range and endurance C_L."""
-
+    book_efficiency: float  # the spec's eta, the book's eq. 4.5 [-]
+    rated_power_w: float  # the spec's sea-level shaft power, the book's P_e [W]
+    radius_m: float  # the spec's propeller radius, which the landing gear must clear [m]
+    gear_ratio: float  # plant rpm / propeller rpm [-]
+    rated_rpm: float | None  # propeller rpm at full throttle and maximum level speed (None: not known) [rpm]
+    ixx_kgm2: float  # the propeller's polar inertia (0: not known) [kg m^2]
+    propeller: PropellerModel | None = None
     #: what gives the thrust (negative: drag) in a power-off glide, as the glide notes name it
-    power_off_thruster = "windmilling propeller"
+    power_off_thruster: ClassVar[str] = "windmilling propeller"
     #: the main job flies no cruise-climb (eq. 4.17 is the jet's)
-    flies_cruise_climb = False
+    flies_cruise_climb: ClassVar[bool] = False
     #: the climb curve's speeds, as multiples of the stall speed: a propeller's P_A falls with speed,
     #: its best climb is near the minimum-power speed
-    climb_speed_factors = (1.15, 2.2)
+    climb_speed_factors: ClassVar[tuple[float, float]] = (1.15, 2.2)
 
-    def thruster_radius_m(self, spec: AircraftSpec) -> float:
-        """The propeller's radius, which the landing gear must clear [m]."""
-        return 0.5 * spec.propulsion.propeller.diameter_m
-
-    def max_thrust_n(self, spec: AircraftSpec, altitude_m: float, tas_mps: float) -> float:
-        """eq. 4.5: T V = eta P, with the spec's eta and sea-level power [N]."""
-        p = spec.propulsion
-        return p.propeller.efficiency * p.max_power_w / tas_mps
-
-    def overspeed_rpm(self, spec: AircraftSpec) -> float | None:
+    @property
+    def overspeed_rpm(self) -> float | None:
         """The propeller rpm past which a level trim is not flight the aircraft can fly (JSBSim has
-        no red line; at V_max it turns at its rated rpm by design) [rpm]."""
-        from . import build_propulsion
+        no red line; at V_max it turns at its rated rpm by design) [rpm]; None where the rated rpm
+        is not known."""
+        return None if self.rated_rpm is None else PROPELLER_OVERSPEED_FACTOR * self.rated_rpm
 
-        return PROPELLER_OVERSPEED_FACTOR * build_propulsion(spec).propeller.rated_rpm
+    @property
+    def spin_rate_per_s(self) -> float | None:
+        """The propeller's spin-down rate, 2 P / (Omega^2 I_prop) (torque ~ Omega^2 at a given
+        advance ratio) at the rated power and rpm [1/s]; None where its inertia or rpm is not known."""
+        if self.ixx_kgm2 <= 0 or not self.rated_rpm:
+            return None
+        omega = self.rated_rpm * 2 * math.pi / 60.0
+        return 2 * self.rated_power_w / (omega * omega * self.ixx_kgm2)
 
     def range_cl(self, cd0: float, k_induced: float) -> float:
         """Breguet range C_L, (L/D)max at C_Di = C_D0 (eq. 4.14) [-]."""
@@ -152,66 +153,18 @@ class PropellerDrivenKind:
         """The propeller aircraft's endurance C_L, C_Di = 3 C_D0 [-]."""
         return math.sqrt(3.0 * cd0 / k_induced)
 
-    def book_power_constants(self, spec: AircraftSpec) -> tuple[float, float]:
-        """(eta, P_SL) from the spec, the book's eq. 4.5 inputs."""
-        return spec.propulsion.propeller.efficiency, spec.propulsion.max_power_w
+    def max_thrust_n(self, plant: object, altitude_m: float, tas_mps: float) -> float:
+        """eq. 4.5: T V = eta P, with the spec's eta and sea-level power [N]."""
+        return self.book_efficiency * self.rated_power_w / tas_mps
 
-    def power_available_as_flown_w(self, t, tas_mps):
+    def power_available_as_flown_w(self, plant: object, thrust_n: float, trim_tas_mps: float, altitude_m: float,
+                                   tas_mps):
         """The thrust power flown at full throttle, taken constant with speed as eq. 4.5 does [W]."""
-        return t.thrust_n * t.tas_mps
+        return thrust_n * trim_tas_mps
 
-    def endurance_estimate_drag_s(self, spec: AircraftSpec, drag_n: float, tas_mps: float) -> float:
-        """The book's endurance at drag ``drag_n`` [N] and ``tas_mps`` with the spec's eta [s]."""
-        return self.endurance_estimate_s(spec, drag_n * tas_mps / spec.propulsion.propeller.efficiency)
-
-    #: the ceilings' note: what the book with the spec's constants assumes, and what JSBSim does instead
-    ceiling_note = ("uses that lapse and a constant eta; JSBSim's piston loses power with manifold "
-                    "pressure and the propeller's eta falls at climb speeds")
-
-    def level_speed_note(self, t) -> str:
-        """What the propulsion did at the maximum level speed."""
-        return (f"as flown eta = {t.propeller_efficiency:.3f} at J = {t.advance_ratio:.3f}, P_e = "
-                f"{t.shaft_power_w / 1000:.2f} kW")
-
-    def climb_note(self, t, book_ac, altitude_m: float) -> str:
-        """What the propeller did in a full-throttle climb, against the spec's eta and power."""
-        eta = t.thrust_n * t.tas_mps / t.shaft_power_w if t.shaft_power_w > 0 else math.nan
-        p_spec = book_ac.shaft_power_w(altitude_m)
-        return (f"as flown eta = {eta:.3f} at J = {t.advance_ratio:.3f}, P_e = {t.shaft_power_w / 1000:.2f} kW "
-                f"(spec: eta {book_ac.propeller_efficiency:.2f}, P_e {p_spec / 1000:.2f} kW: "
-                f"a propeller's eta varies with advance ratio, and a fixed-pitch one's rpm and power with it)")
-
-
-def thrust_inclination_terms(f: CruiseFigures, eta: float, weight_n: float, density_kgm3: float,
-                             wing_area_m2: float, cl: float, v_book: float) -> tuple[float, float, str]:
-    """The as-flown book's terms for the thrust line inclined to the path by alpha, from a cruise
-    leg's figures ``f``: the efficiency along the path (D = T cos(alpha), so P_R = D V =
-    eta cos(alpha) P), the speed at the C_L flown with the lift L = W - T sin(alpha) (eq. 3.5 with
-    that lift), and the note's clause with each term's share. The book's level flight takes
-    L = W and all the thrust along the path; at the high alpha of a slow aircraft's loiter the two
-    terms are each near 1 % (and both vanish as alpha does). Without the figures (a history with
-    no alpha) the plain ``eta`` and ``v_book``, and no clause.
-    """
-    if f.path_efficiency is None or f.thrust_lift_n is None or not math.isfinite(f.path_efficiency):
-        return eta, v_book, ""
-    lift = weight_n - f.thrust_lift_n
-    v = float(book.stall_speed(lift, density_kgm3, wing_area_m2, cl))
-    clause = (f"; thrust inclined to the path (alpha): eta along it {f.path_efficiency:.4f} "
-              f"({f.path_efficiency / eta - 1:+.2%} on endurance), T sin alpha carries "
-              f"{f.thrust_lift_n / weight_n:.2%} of the weight ({v / v_book - 1:+.2%} on V)")
-    return f.path_efficiency, v, clause
-
-
-def thrust_inclination_factors(f: CruiseFigures, eta: float) -> tuple[float, float, str]:
-    """(eta along the path / eta, the mean share of the weight the thrust carries, the note's
-    clause) of a cruise leg whose weight changes (the Breguet forms): 1, 0 and no clause where the
-    figures have no thrust angle. See :func:`thrust_inclination_terms`."""
-    if f.path_efficiency is None or f.thrust_lift_n is None or not math.isfinite(f.path_efficiency) or eta <= 0:
-        return 1.0, 0.0, ""
-    lam = f.thrust_lift_n / (0.5 * (f.weight_start_n + f.weight_end_n))
-    path = f.path_efficiency / eta
-    return path, lam, (f"; thrust inclined to the path (alpha): eta along it {f.path_efficiency:.4f} "
-                       f"({path - 1:+.2%}), T sin alpha carries {lam:.2%} of the weight")
+    def output_for_drag(self, drag_n: float, tas_mps: float) -> float:
+        """The shaft power that holds ``drag_n`` at ``tas_mps`` with the spec's eta, D V / eta [W]."""
+        return drag_n * tas_mps / self.book_efficiency
 
 
 #: A trim whose propeller turns faster than this times its rated rpm is not counted as level
@@ -780,7 +733,6 @@ def _check_power_reaches_design_speed(spec: AircraftSpec, v_d: float) -> None:
         f"least {required / eta:,.0f} W, or a lower propulsion.propeller.design_speed_mps.")
 
 
-@functools.lru_cache(maxsize=64)
 def design_propeller(spec: AircraftSpec) -> PropellerModel:
     """Design the fixed-pitch propeller for a spec (cached per spec).
 

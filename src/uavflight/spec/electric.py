@@ -11,7 +11,7 @@ mass is in ``mass.empty_kg``):
 Either form may add ``payload_power_w``, the avionics' and payload's electrical draw on the pack.
 
 The two forms do not mix. What these numbers mean to the motor, the battery system, the flight and
-the book is :mod:`uavflight.propulsion.electric`'s (and :mod:`uavflight.propulsion.battery`'s)."""
+the book is :mod:`uavflight.propulsion.motor`'s (and :mod:`uavflight.propulsion.battery`'s)."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """The turbojet and turbofan kinds' spec sections: ``propulsion: {type: turbojet, static_thrust_n,
 tsfc_kg_per_n_h, engines?, idle_thrust_fraction?, thrust_lapse_exponent?}`` and
 ``mass.fuel_kg`` (the usable fuel). No propeller: a jet's thrust is its own. What these numbers
-mean to the engine, the flight and the book is :mod:`uavflight.propulsion.turbojet`'s.
+mean to the engine, the flight and the book is :mod:`uavflight.propulsion.turbine`'s.
 """
 
 from __future__ import annotations

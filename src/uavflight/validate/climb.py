@@ -24,10 +24,11 @@ import numpy as np
 from .. import book
 from .. import units as u
 from ..atmosphere import RHO0
+from ..companions import companion_of
 from ..figures import ceilings_from_rates
 from ..maneuvers import steady_climb
 from ..predict import SERVICE_CEILING_CLIMB_MPS, BookAircraft, predict
-from ..propulsion import build_propulsion, operating_point
+from ..propulsion import kind_of
 from ..results import TrimResult
 from .conditions import FlightCondition
 from .data import PublishedFigure
@@ -63,13 +64,7 @@ def rate_of_climb(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> O
             f"The book with the spec's constants ({book_roc / u.FOOT_PER_MINUTE:.0f} ft/min) assumes the "
             f"spec's eta and rated power at climb speed, where the fixed-pitch propeller turns slowly; ")
     note += _excess_power_note(point.rate_of_climb_mps, fig.value, t)
-    rated, gear = fl.spec.propulsion.rated_rpm, fl.spec.propulsion.gear_ratio
-    if rated and not fl.spec.propulsion.is_electric:
-        static = operating_point(fl.spec, 0.0, 0.0, 1.0).propeller_rpm * gear
-        note += (f". The fixed-pitch propeller holds the engine at {100 * t.propeller_rpm * gear / rated:.0f} % "
-                 f"of its rated rpm in this climb (the generated propeller's full-throttle static rpm at sea "
-                 f"level is {static:.0f}); the thrust power is that shaft power times the propeller's eta at "
-                 f"this advance ratio, whose curve passes through the spec's eta at the design point")
+    note += companion_of(fl.ac.propulsion.kind).climb_rpm_note(fl.spec, fl.ac.propulsion, t)
     return Outcome(point.rate_of_climb_mps, book_roc, "ok", note + ".")
 
 
@@ -138,26 +133,13 @@ def service_ceiling(fl: Flights, fig: PublishedFigure, cond: FlightCondition) ->
                      f"ft/min) and ceiling imply {pub_slope / u.FOOT_PER_MINUTE * 1000 * u.FOOT:.0f}")
     lapse = []
     t0 = curves[0].best_point.trim if curves[0].best_point else None
-    propeller = t0 is not None and math.isfinite(t0.propeller_efficiency)  # a jet has none
+    rows = companion_of(fl.ac.propulsion.kind)
+    propeller = kind_of(fl.spec).drives_propeller  # excess power through eta, or a jet's thrust
     for c in curves[1:]:
         t = c.best_point.trim if c.best_point else None
         if t is None or t0 is None:
             continue
-        sigma = t.density_kgm3 / RHO0
-        if not propeller and not hasattr(fl.spec.propulsion, "thrust_lapse_exponent"):  # a turbofan's lapse
-            model = build_propulsion(fl.spec)
-            spec_ratio = model.full_thrust_n(c.altitude_m, t.tas_mps) / model.full_thrust_n(0.0, t0.tas_mps)
-            lapse.append(f"{c.altitude_m:.0f} m: T {t.thrust_n / t0.thrust_n:.3f} x sea level (the spec's "
-                         f"Mattingly lapse {spec_ratio:.3f}) at {t.tas_mps:.1f} m/s")
-            continue
-        if not propeller:  # a jet: its full-throttle thrust against the spec's lapse sigma^n
-            n = fl.spec.propulsion.thrust_lapse_exponent
-            lapse.append(f"{c.altitude_m:.0f} m: T {t.thrust_n / t0.thrust_n:.3f} x sea level (sigma^n "
-                         f"{sigma ** n / (t0.density_kgm3 / RHO0) ** n:.3f}, n = {n:g}) at {t.tas_mps:.1f} m/s")
-            continue
-        lapse.append(f"{c.altitude_m:.0f} m: P {t.shaft_power_w / t0.shaft_power_w:.3f} x sea level "
-                     f"(Gagg-Ferrar {float(book.piston_power_lapse(sigma)):.3f}), eta {t.propeller_efficiency:.3f}"
-                     f", {t.propeller_rpm:.0f} rpm")
+        lapse.append(rows.flown_lapse(c.altitude_m, t, t0, fl.book_ac, fl.ac.propulsion))
     if lapse and propeller:
         parts.append("as flown at best climb, against sea level (eta "
                      f"{t0.propeller_efficiency:.3f}, {t0.propeller_rpm:.0f} rpm): " + "; ".join(lapse))
@@ -182,30 +164,22 @@ def service_ceiling(fl: Flights, fig: PublishedFigure, cond: FlightCondition) ->
                 near.max_rate_of_climb_mps, SERVICE_CEILING_CLIMB_MPS, tc, "the engine's thrust and its lapse")
                 + f"; the thrust there would have to be {t_needed:.1f} N, {t_needed / t0.thrust_n:.3f} x the "
                   f"sea-level static thrust instead of the flown {tc.thrust_n / t0.thrust_n:.3f}")
-            ratio, sigma = t_needed / t0.thrust_n, tc.density_kgm3 / t0.density_kgm3
-            if 0 < ratio < 1 and 0 < sigma < 1 and hasattr(fl.spec.propulsion, "thrust_lapse_exponent"):
-                parts.append(f"a thrust lapse sigma^n with n = {math.log(ratio) / math.log(sigma):.2f} (the spec's "
-                             f"{fl.spec.propulsion.thrust_lapse_exponent:g}) would put the ceiling there")
+            hint = rows.ceiling_lapse_hint(t_needed / t0.thrust_n, tc.density_kgm3 / t0.density_kgm3, fl.book_ac)
+            if hint:
+                parts.append(hint)
     if sl and abs(sim / fig.value - 1.0) > TARGETS["service_ceiling"]:
         sl_err = rocs[0] / sl[0].value - 1.0
         if abs(sl_err) <= TARGETS["rate_of_climb"]:
             parts.append(
                 f"the sea-level maximum climb matches ({pct(sl_err)}), so the excess power falls off with "
-                f"altitude at the wrong rate: either the engine's lapse (Gagg-Ferrar here, which the flight "
-                f"reproduces) or a sea-level balance of drag power and thrust power that are both off in the "
-                f"same direction (at a given EAS the drag power grows as 1/sqrt(sigma) while the thrust power "
+                f"altitude at the wrong rate: either the engine's lapse ({rows.lapse_name(fl.book_ac)} here, which "
+                f"the flight reproduces) or a sea-level balance of drag power and thrust power that are both off "
+                f"in the same direction (at a given EAS the drag power grows as 1/sqrt(sigma) while the thrust power "
                 f"falls with the lapse, so the smaller both are, the more slowly the climb rate falls)")
         else:
             parts.append(f"the sea-level maximum climb is already {pct(sl_err)} off the published "
                          f"{sl[0].value / u.FOOT_PER_MINUTE:.0f} ft/min, and the ceiling inherits it")
-    if propeller:
-        parts.append(f"the book with the spec's constants (eta {fl.book_ac.propeller_efficiency:.2f} at every "
-                     "speed, Gagg-Ferrar lapse at rated rpm) is far higher")
-    else:
-        lapse_words = ("T_SL sigma^n at every speed" if hasattr(fl.spec.propulsion, "thrust_lapse_exponent")
-                       else "Mattingly's T_SL alpha(M, h)")
-        parts.append(f"the book with the spec's constants ({lapse_words}, the polar at take-off "
-                     f"weight) gives {pred.service_ceiling_m:.0f} m")
+    parts.append(rows.book_ceiling_words(fl.book_ac, pred.service_ceiling_m))
     return Outcome(sim, pred.service_ceiling_m, "ok", "; ".join(parts) + ".")
 
 

@@ -14,6 +14,9 @@ from types import MappingProxyType
 
 from .. import book
 from .. import units as u
+from ..companions import companion_of
+from ..propulsion import kind_of
+from ..propulsion.battery import BatteryFigures
 from ..results import CruiseFigures
 from .conditions import FlightCondition
 from .data import PublishedFigure
@@ -29,10 +32,10 @@ def endurance(fl: Flights, fig: PublishedFigure, cond: FlightCondition) -> Outco
     if f is None:
         return Outcome(math.nan, None, "run_failed", how)
     book_e, _ = _book_cruise(fl, f, cond)
-    assert f.fuel_used_kg is not None  # published endurance is of fuel-burning aircraft
-    flow_flown = f.fuel_used_kg / f.endurance_s
+    assert f.energy.fuel_used_kg is not None  # published endurance is of fuel-burning aircraft
+    flow_flown = f.energy.fuel_used_kg / f.endurance_s
     flow_needed = fl.burn_kg(cond) / fig.value
-    if f.tsfc_per_s is not None:
+    if _jet(fl):
         return Outcome(f.endurance_s, book_e, "ok", _jet_endurance_note(fl, fig, cond, f, how, flow_flown,
                                                                          flow_needed))
     c = fl.spec.propulsion.sfc_kg_per_kwh * u.KILOGRAM_PER_KILOWATT_HOUR
@@ -67,14 +70,16 @@ def _electric_endurance(fl: Flights, fig: PublishedFigure, cond: FlightCondition
     f = r.figures_of(CruiseFigures)
     if not r.ok or f is None:
         return Outcome(math.nan, None, "run_failed", f"the cruise did not complete: {r.message}")
-    rows = fl.ac.propulsion_kind.cruise_comparisons(fl.book_ac, f, None, "")
+    rows = companion_of(fl.ac.propulsion.kind).cruise_comparisons(fl.book_ac, f, None, "")
     book_e = rows[0].book_spec
-    assert f.energy_used_j is not None
-    power_needed = f.energy_used_j / fig.value  # the energy the flight drew, over the published time
+    e = f.energy
+    assert isinstance(e, BatteryFigures)  # an electric cruise carries the battery's figures
+    power_needed = e.energy_used_j / fig.value  # the energy the flight drew, over the published time
     how = (f"cruise at {f.altitude_mean_m:.0f} m, constant C_L {f.cl_mean:.3f}, {f.tas_start_mps:.1f} to "
-           f"{f.tas_end_mps:.1f} m/s TAS, until the battery was spent ({f.energy_used_j / u.WATT_HOUR:.1f} Wh drawn): "
-           f"mean eta {f.propeller_efficiency:.3f}, mean shaft power {f.mean_shaft_power_w:.1f} W, mean battery power "
-           f"{f.energy_used_j / f.endurance_s:.1f} W; the published time on that energy needs {power_needed:.1f} W "
+           f"{f.tas_end_mps:.1f} m/s TAS, until the battery was spent ({e.energy_used_j / u.WATT_HOUR:.1f} Wh "
+           f"drawn): mean eta {f.propeller_efficiency:.3f}, mean shaft power {f.mean_shaft_power_w:.1f} W, mean "
+           f"battery power {e.energy_used_j / f.endurance_s:.1f} W; the published time on that energy needs "
+           f"{power_needed:.1f} W "
            f"from the pack; {rows[0].note}")
     return Outcome(f.endurance_s, book_e, "ok", how + ".")
 
@@ -113,16 +118,21 @@ def cruise_altitude(fl: Flights, fig: PublishedFigure, cond: FlightCondition) ->
     return Outcome(f.altitude_mean_m, fig.value, "ok", note + ".")
 
 
+def _jet(fl: Flights) -> bool:
+    """The aircraft is a jet: no propeller, a thrust and its c_t (eq. 4.8) in place of eta and c."""
+    return not kind_of(fl.spec).drives_propeller
+
+
 def _jet_endurance_note(fl: Flights, fig: PublishedFigure, cond: FlightCondition, f: CruiseFigures, how: str,
                         flow_flown: float, flow_needed: float) -> str:
     """What a jet's endurance miss points at: the thrust the published time needs at the spec's c_t
     against the thrust flown and the least drag the aircraft can fly with (eq. 4.8: the fuel
     weight flow is c_t T)."""
-    assert f.tsfc_per_s is not None
+    assert f.energy.tsfc_per_s is not None
     b = fl.book_ac
     c_t = b.propulsion.tsfc_at(cond.pressure_altitude_m, f.tas_mean_mps)
     thrust_needed = flow_needed * u.G0 / c_t
-    thrust_flown = flow_flown * u.G0 / f.tsfc_per_s
+    thrust_flown = flow_flown * u.G0 / f.energy.tsfc_per_s
     ld_max = float(book.max_lift_to_drag(b.aspect_ratio, b.oswald_efficiency, b.cd0))
     parts = [how, f"to burn that fuel in the published time the mean fuel flow would be "
                   f"{flow_needed * u.HOUR:.2f} kg/h, {flow_needed / flow_flown:.2f} x the flown "
@@ -160,13 +170,14 @@ def _cruise_leg_checked(fl: Flights, cond: FlightCondition) -> tuple[CruiseFigur
     which = "0.9 C_Lmax, the (L/D)max C_L being beyond it" if capped else "the (L/D)max C_L"
     how = (f"cruise at {f.altitude_mean_m:.0f} m, constant C_L {f.cl_mean:.3f} ({which}), "
            f"{f.tas_start_mps:.1f} to {f.tas_end_mps:.1f} m/s TAS, until {_burned_text(fl, cond)}: ")
-    if f.tsfc_per_s is not None and f.fuel_used_kg is not None:  # a jet: thrust and c_t (eq. 4.8)
-        thrust = f.fuel_used_kg * u.G0 / (f.tsfc_per_s * f.endurance_s)
+    if _jet(fl):  # a jet: thrust and c_t (eq. 4.8)
+        assert f.energy.tsfc_per_s is not None and f.energy.fuel_used_kg is not None
+        thrust = f.energy.fuel_used_kg * u.G0 / (f.energy.tsfc_per_s * f.endurance_s)
         return f, how + (f"mean thrust {thrust:.1f} N, c_t "
-                         f"{u.tsfc_kg_per_n_h_from_per_s(f.tsfc_per_s):.4f} kg/(N h)")
-    assert f.sfc_per_m is not None  # the published cruises are of fuel-burning aircraft: a piston's
+                         f"{u.tsfc_kg_per_n_h_from_per_s(f.energy.tsfc_per_s):.4f} kg/(N h)")
+    assert f.energy.sfc_per_m is not None  # the published cruises are of fuel-burning aircraft: a piston's
     how += (f"mean eta {f.propeller_efficiency:.3f}, mean shaft power "
-            f"{f.mean_shaft_power_w:.0f} W, c {f.sfc_per_m / u.G0 / u.KILOGRAM_PER_KILOWATT_HOUR:.3f} kg/kWh")
+            f"{f.mean_shaft_power_w:.0f} W, c {f.energy.sfc_per_m / u.G0 / u.KILOGRAM_PER_KILOWATT_HOUR:.3f} kg/kWh")
     return f, how
 
 
@@ -177,7 +188,7 @@ def _book_cruise(fl: Flights, f: CruiseFigures, cond: FlightCondition) -> tuple[
     cl = f.cl_cmd if f.cl_cmd is not None else f.cl_mean
     cd = float(book.drag_coefficient(cl, b.cd0, b.aspect_ratio, b.oswald_efficiency))
     w_final = b.weight_takeoff_n - fl.burn_kg(cond) * u.G0  # the fuel the flight burned
-    if f.tsfc_per_s is not None:  # a jet: its endurance and constant-altitude range (eq. 4.19)
+    if _jet(fl):  # a jet: its endurance and constant-altitude range (eq. 4.19)
         c_t = b.propulsion.tsfc_at(cond.pressure_altitude_m, f.tas_mean_mps)  # a turbofan's at the condition flown
         return (float(book.endurance_jet(c_t, cl / cd, b.weight_takeoff_n, w_final)),
                 float(book.range_jet_constant_altitude(cond.density_kgm3, b.wing_area_m2, cl, cd, c_t,

@@ -22,6 +22,7 @@ from scipy.optimize import brentq
 from .. import book
 from .. import units as u
 from ..atmosphere import RHO0, equivalent_airspeed, isa
+from ..companions import companion_of
 from ..errors import UavflightError
 from ..maneuvers import climb_curve, cruise, glide, max_level_speed, stall, trimmed_session
 from ..model import Aircraft
@@ -274,7 +275,7 @@ def flown_propulsion(fl: Flights, t: TrimResult, h: float) -> str:
     return (f"as flown eta {t.propeller_efficiency:.3f} at J {t.advance_ratio:.3f}, {t.propeller_rpm:.0f} rpm, "
             f"shaft power {t.shaft_power_w / 1000:.1f} kW (spec: eta {b.propeller_efficiency:.2f}, "
             f"{b.shaft_power_w(h) / 1000:.1f} kW at the rated {fl.spec.propulsion.rated_rpm or 0:.0f} rpm "
-            f"with Gagg-Ferrar lapse)")
+            f"with {companion_of(fl.ac.propulsion.kind).lapse_name(b)} lapse)")
 
 
 __all__ = [

@@ -1,5 +1,6 @@
-"""The turbojet kind: JSBSim's FGTurbine engine and its fuel, and what the spec, the flight, the
-book and the report mean by them.
+"""The gas turbine, a power plant: JSBSim's FGTurbine and its fuel consumption, and what the
+spec, the flight and the book mean by them. The turbojet and turbofan kinds are this turbine with
+the fuel tanks (:mod:`uavflight.propulsion.tanks`) and the nozzle (:mod:`uavflight.propulsion.nozzle`).
 
 Spec section
     ``propulsion: {type: turbojet, static_thrust_n, tsfc_kg_per_n_h, engines?,
@@ -43,7 +44,7 @@ Mach
     (:mod:`uavflight.aero`), and the limit is Korn's drag-divergence Mach number
     (:func:`mach_limit`).
 Turbofan
-    :class:`Turbofan` (``propulsion.type: turbofan``, :data:`TURBOFAN`) is the same engine, fuel
+    The turbofan kind (``propulsion.type: turbofan``) is the same engine, fuel
     system and flights with Mattingly's high-bypass thrust lapse T_SL delta_0 (1 - 0.49 sqrt(M) -
     3 max(theta_0 - 1, 0) / (1.5 + M)) in the engine's MilThrust and IdleThrust functions and a fuel
     flow of c_t,SL (1 + 1.2 M) sqrt(theta) x T (see the comment above :func:`total_ratios`); its
@@ -59,8 +60,8 @@ ch. 3 (turbojet thrust available proportional to density). Prandtl-Glauert: J. D
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar
 
@@ -69,23 +70,11 @@ import numpy as np
 from .. import book
 from ..atmosphere import RHO0, altitude_for_density, density, isa
 from ..errors import SpecError
-from ..spec.turbojet import TurbofanSection, TurbojetSection
-from ..units import G0, tsfc_kg_per_n_h_from_per_s, tsfc_per_s_from_kg_per_n_h
-from .protocol import (
-    FUEL_FLOW_KGPS,
-    SET_RUNNING,
-    THROTTLE_CMD,
-    BookRangeEndurance,
-    CruiseRow,
-    FuelBurning,
-    RangeChart,
-    RecordedChannel,
-    Sets,
-)
+from ..units import G0, tsfc_per_s_from_kg_per_n_h
+from .parts import SET_RUNNING, THROTTLE_CMD, BookAirframe, BookRangeEndurance, History, Sets
+from .tanks import FuelFigures
 
 if TYPE_CHECKING:
-    from ..predict import BookAircraft, BookPrediction
-    from ..results import CruiseFigures, FlightResult, TimeHistory, TrimResult
     from ..spec import AircraftSpec
 
 #: FGPropulsion's fuel cut-off for every engine (bound when the aircraft has a turbine,
@@ -105,13 +94,6 @@ CUTOFF = "systems/engine/cutoff-cmd"
 #: 0.6-0.7 (Anderson, *Fundamentals of Aerodynamics*, ch. 11); below 0.6 the missing
 #: Prandtl-Glauert lift-slope factor is at most 25 % [-].
 MAX_MACH = 0.6
-
-# --- tolerances of the cruise comparison, each with its physical reason ----------------------
-TOL_RANGE = 0.01  # eq. 4.19 with as-flown averages: quasi-steady cruise, T = D, L = W
-TOL_FUEL = 0.01  # the same flight, eq. 4.19 solved for the final weight
-TOL_ENDURANCE = 0.015  # as range, plus the L/D averaging as the speed falls with weight
-TOL_TSFC = 0.01  # the fuel system draws c_t x T: only the sampling of T and the tank's integration remain
-TOL_CRUISE_CLIMB_ALTITUDE = 0.01  # of the altitude: C_L drifts with T sin(alpha) and the climb angle
 
 
 # =============================================================================================
@@ -248,11 +230,11 @@ class TurbojetBook:
         """T_SL sigma^n [N]."""
         return self.static_thrust_n * self.power_lapse(float(density(altitude_m) / RHO0))
 
-    def power_available_w(self, a: BookAircraft, altitude_m: float, tas_mps):
+    def power_available_w(self, a: BookAirframe, altitude_m: float, tas_mps):
         """P_A = T V with the thrust constant with speed (eq. 4.4) [W]."""
         return self.thrust_available_n(altitude_m) * np.asarray(tas_mps, dtype=float)
 
-    def range_endurance(self, a: BookAircraft, density_kgm3: float, cl_min_power: float,
+    def range_endurance(self, a: BookAirframe, density_kgm3: float, cl_min_power: float,
                         max_lift_to_drag: float, speed_max_lift_to_drag_mps: float) -> BookRangeEndurance:
         """Range at constant altitude and the C_L of eq. 4.20 (eq. 4.19), endurance at (L/D)max
         (E = (L/D)/c_t ln(W_takeoff/W_final)), take-off to zero-fuel weight."""
@@ -271,246 +253,6 @@ def jet_range_cl(aspect_ratio: float, e: float, cd0: float) -> float:
     return math.sqrt(math.pi * aspect_ratio * e * cd0 / 3.0)
 
 
-def _fine(*xs: float | None) -> bool:
-    return all(isinstance(x, int | float) and math.isfinite(x) for x in xs)
-
-
-# =============================================================================================
-# The kind
-# =============================================================================================
-
-
-class Turbojet(FuelBurning):
-    """The turbojet kind (see the module's docstring); :data:`TURBOJET` is the one instance."""
-
-    kind = "turbojet"
-    section = TurbojetSection
-    xml_writer = "uavflight.jsbsim_xml.turbojet"
-    spinup_s = 0.0  # JSBSim's instant start runs the engine at once
-    counter_prop = None  # the fuel is JSBSim's tank: a trim neither burns nor resets it
-    reset_counters_prop = None
-    energy_word = "fuel"
-    stored_energy_word = "fuel"
-    energy_out_message = "the fuel ran out"
-    starts_running = True
-    fuel_flow_property = FUEL_FLOW_KGPS
-    flies_cruise_climb = True  # eq. 4.17, flown as a cruise-climb by the main job
-    #: the climb curve's speeds / V_stall: with T constant the best climb, d[(T - D) V]/dV = 0, is
-    #: at about 3 V_stall at sea level for the bundled drone (near 1.7 at 11 km)
-    climb_speed_factors = (1.15, 3.6)
-    power_off_thruster = "cut-off jet engine (FGTurbine gives no thrust and no ram drag)"
-
-    # ------------------------------------------------------------------ models
-
-    def build(self, spec: AircraftSpec) -> TurbojetPropulsion:
-        return build_turbojet_propulsion(spec)
-
-    def thruster_radius_m(self, spec: AircraftSpec) -> float:
-        """No propeller: the nozzle is inside the fuselage's outline [m]."""
-        return 0.0
-
-    def max_thrust_n(self, spec: AircraftSpec, altitude_m: float, tas_mps: float) -> float:
-        """Full-throttle thrust, T_SL sigma^n, whatever the speed [N]."""
-        return build_turbojet_propulsion(spec).full_thrust_n(altitude_m)
-
-    def overspeed_rpm(self, spec: AircraftSpec) -> float | None:
-        """None: a jet's level-speed search has no propeller to overspeed."""
-        return None
-
-    def range_cl(self, cd0: float, k_induced: float) -> float:
-        """The jet's range C_L at constant altitude, C_Di = C_D0 / 3 (eq. 4.20) [-]."""
-        return math.sqrt(cd0 / (3.0 * k_induced))
-
-    def endurance_cl(self, cd0: float, k_induced: float) -> float:
-        """The jet's endurance C_L, (L/D)max, C_Di = C_D0 [-]."""
-        return math.sqrt(cd0 / k_induced)
-
-    # ------------------------------------------------------------------ flying
-
-    @property
-    def channels(self) -> tuple[RecordedChannel, ...]:
-        """Recorded beside the standard channels (which hold the thrust and the fuel left)."""
-        return (RecordedChannel("fuel_flow_kgps", FUEL_FLOW_KGPS),)
-
-    def start(self, throttle: float) -> Sets:
-        """After ``run_ic``: the throttle, and ``propulsion/set-running`` -1, which starts every
-        engine (``FGTurbine::InitRunning`` clears the cut-off and sets N2 for the throttle)."""
-        return ((THROTTLE_CMD, throttle), (CUTOFF, 0.0), (SET_RUNNING, -1.0))
-
-    def restart(self) -> Sets:
-        """JSBSim's instant start (it clears the cut-off)."""
-        return ((CUTOFF, 0.0), (SET_RUNNING, -1.0))
-
-    def stop(self) -> Sets:
-        """Power off for a glide: the fuel cut off (held by the power system); FGTurbine gives no thrust."""
-        return ((CUTOFF, 1.0),)
-
-    def cruise_energy_figures(self, history: TimeHistory, time_s: np.ndarray, shaft_energy_j: float,
-                              lift_to_drag: np.ndarray) -> dict[str, float]:
-        """The fuel burnt; the as-flown c_t = fuel weight / int(T dt) (eq. 4.8 integrated) [1/s];
-        L/D weighted by d(ln W), under which the jet endurance with a constant L/D reproduces the
-        integral; C_L^(1/2)/C_D weighted by d(W^(1/2)), under which eq. 4.19 does."""
-        h = history
-        fuel_used = float(h["fuel_kg"][0] - h["fuel_kg"][-1])
-        impulse = float(np.trapezoid(np.maximum(h["thrust_n"], 0.0), time_s))
-        w = h["weight_n"]
-        mid = 0.5 * (lift_to_drag[1:] + lift_to_drag[:-1])
-        d_ln_w = -np.diff(np.log(w))
-        fig = {"fuel_used_kg": fuel_used,
-               "tsfc_per_s": fuel_used * G0 / impulse if impulse > 0 else math.nan,
-               "lift_to_drag": float(np.sum(mid * d_ln_w) / np.sum(d_ln_w)) if np.sum(d_ln_w) > 0
-               else float(np.mean(lift_to_drag))}
-        return fig
-
-    def endurance_estimate_s(self, spec: AircraftSpec, shaft_power_w: float) -> float:
-        """Unused for a jet (its legs are bounded by :meth:`endurance_estimate_drag_s`) [s]."""
-        return math.nan
-
-    def endurance_estimate_drag_s(self, spec: AircraftSpec, drag_n: float, tas_mps: float) -> float:
-        """The book's endurance with the spec's c_t and fuel at a constant thrust = drag [N] [s]."""
-        return spec.mass.fuel_kg / (tsfc_per_s_from_kg_per_n_h(spec.propulsion.tsfc_kg_per_n_h) / G0 * drag_n)
-
-    # ------------------------------------------------------------------ book
-
-    def book_propulsion(self, spec: AircraftSpec) -> TurbojetBook:
-        p = spec.propulsion
-        return TurbojetBook(tsfc_per_s=tsfc_per_s_from_kg_per_n_h(p.tsfc_kg_per_n_h),
-                            static_thrust_n=p.total_static_thrust_n, thrust_lapse_exponent=p.thrust_lapse_exponent)
-
-    def book_power_constants(self, spec: AircraftSpec) -> tuple[float, float]:
-        """(eta, P_SL) for :class:`uavflight.predict.BookAircraft`: a jet has neither; its power
-        available is T V (:meth:`TurbojetBook.power_available_w`), so eta is 1 and P_SL NaN."""
-        return 1.0, math.nan
-
-    def power_available_as_flown_w(self, t: TrimResult, tas_mps):
-        """The thrust flown at full throttle, taken constant with speed: T V [W]."""
-        return t.thrust_n * np.asarray(tas_mps, dtype=float)
-
-    #: the ceilings' note: what the book with the spec's constants assumes, and what differs
-    ceiling_note = ("uses the thrust lapse T_SL sigma^n that FGTurbine realises and the level polar at take-off "
-                    "weight (L = W, all of T along the path); the simulated ceilings are extrapolated from climb "
-                    "curves at three altitudes, the highest at most 12 km, where the book's maximum ROC is not "
-                    "linear in altitude")
-
-    def level_speed_note(self, t: TrimResult) -> str:
-        """What the engine did at the maximum level speed: T = D, thrust constant with speed."""
-        return f"as flown T = {t.thrust_n:.2f} N at full throttle (taken constant with speed, as the book's jet)"
-
-    def climb_note(self, t: TrimResult, book_ac: BookAircraft, altitude_m: float) -> str:
-        """What the propulsion did in a full-throttle climb, against the spec's thrust."""
-        spec_t = book_ac.propulsion.thrust_available_n(altitude_m)
-        return (f"as flown T = {t.thrust_n:.2f} N (spec T_SL sigma^n = {spec_t:.2f} N: FGTurbine realises the lapse, "
-                f"the difference is the density JSBSim flies at)")
-
-    # ------------------------------------------------------------------ comparison
-
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
-                           spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]:
-        """Range (eq. 4.19), fuel for the distance and endurance of a constant-altitude,
-        constant-C_L leg, and the c_t flown: with the spec's c_t and the book's polar, and with
-        the c_t, L/D and weights flown."""
-        f = figures
-        assert f.tsfc_per_s is not None and f.fuel_used_kg is not None
-        c_spec = book_ac.propulsion.tsfc_per_s
-        c = f.tsfc_per_s
-        w0, w1 = f.weight_start_n, f.weight_end_n
-        cl, ld = f.cl_mean, f.lift_to_drag
-        rho, s = f.density_kgm3, book_ac.wing_area_m2
-        cd_spec = float(book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency))
-        cd_af = cl / ld
-        r_spec = float(book.range_jet_constant_altitude(rho, s, cl, cd_spec, c_spec, w0, w1))
-        r_af = float(book.range_jet_constant_altitude(rho, s, cl, cd_af, c, w0, w1))
-        note = (f"as flown c_t = {c:.5g} 1/s ({c / c_spec:.4f} x spec), L/D = {ld:.3f} (book polar {cl / cd_spec:.3f}) "
-                f"at C_L {cl:.4f}, rho {rho:.4f} kg/m3; W {w0:.1f} -> {w1:.1f} N. Eq. 4.19 takes C_L, rho and c_t "
-                f"constant; the as-flown form uses their averages. Eq. 4.19 has no Mach terms; the generated "
-                f"aircraft has them only where the spec gives wing.thickness_ratio (the compressible lift slope, "
-                f"and Lock's drag rise, nil below Korn's critical Mach)")
-
-        def w_final(c_t: float, cd: float) -> float:  # eq. 4.19 solved for W_final at the range flown
-            k = 2.0 / c_t * math.sqrt(2.0 / (rho * s)) * math.sqrt(cl) / cd
-            return (math.sqrt(w0) - f.range_m / k) ** 2
-
-        e_spec = float(book.endurance_jet(c_spec, cl / cd_spec, w0, w1))
-        e_af = float(book.endurance_jet(c, ld, w0, w1))
-        return (
-            CruiseRow("range", "m", f.range_m, r_spec, r_af, TOL_RANGE, note + spec_note, spec_tolerance),
-            CruiseRow("fuel burned", "kg", f.fuel_used_kg, (w0 - w_final(c_spec, cd_spec)) / G0,
-                      (w0 - w_final(c, cd_af)) / G0, TOL_FUEL,
-                      "fuel eq. 4.19 needs to fly the simulated distance" + spec_note, spec_tolerance),
-            CruiseRow("endurance", "s", f.endurance_s, e_spec, e_af, TOL_ENDURANCE,
-                      "E = (L/D)/c_t ln(W_takeoff/W_final): at constant C_L the L/D holds while the speed falls as "
-                      "sqrt(W)" + spec_note, spec_tolerance),
-            CruiseRow("thrust specific fuel consumption c_t", "1/s", c, c_spec, c_spec, TOL_TSFC,
-                      f"fuel weight burnt over int(T dt), T the thrust JSBSim reports: "
-                      f"{tsfc_kg_per_n_h_from_per_s(c):.5f} kg/(N h) against the spec's "
-                      f"{tsfc_kg_per_n_h_from_per_s(c_spec):.5f}", TOL_TSFC),
-        )
-
-    def cruise_climb_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures, altitude_start_m: float,
-                                 altitude_end_m: float) -> tuple[CruiseRow, ...]:
-        """Range at constant V and L/D as a cruise-climb (eq. 4.17), the fuel for the distance, the
-        endurance, and the altitude the book's constant C_L implies at the final weight.
-
-        Eq. 4.17 takes T = D; in a climb the thrust is D + W sin(gamma) (the book's eq. 4.2), and
-        the climb that keeps C_L constant rises dh by the ISA altitude of rho_start W_final/W_takeoff.
-        Integrating -dW = c_t W (1/(L/D) + dh/dx) dt at constant V, L/D and c_t gives
-        R = (L/D) (V/c_t ln(W_takeoff/W_final) - dh): the climb's potential energy costs (L/D) dh of
-        range. The spec column is eq. 4.17 as printed (shown, not checked); the as-flown column
-        adds the climb term with the c_t, L/D and speed flown.
-        """
-        f = figures
-        assert f.tsfc_per_s is not None and f.fuel_used_kg is not None
-        c_spec, c = book_ac.propulsion.tsfc_per_s, f.tsfc_per_s
-        w0, w1 = f.weight_start_n, f.weight_end_n
-        cl, ld, v = f.cl_mean, f.lift_to_drag, f.tas_mean_mps
-        ld_spec = cl / float(book.drag_coefficient(cl, book_ac.cd0, book_ac.aspect_ratio, book_ac.oswald_efficiency))
-        rho0 = float(density(altitude_start_m))
-        h_book = altitude_for_density(rho0 * w1 / w0)
-        dh = h_book - altitude_start_m
-        ln_w = math.log(w0 / w1)
-        r_printed = float(book.breguet_range_jet(v, c_spec, ld_spec, w0, w1))
-        r_af = float(ld * (v / c * ln_w - dh))
-        note = (f"as flown V = {v:.3f} m/s ({f.tas_start_mps:.2f} to {f.tas_end_mps:.2f}), c_t = {c:.5g} 1/s "
-                f"({c / c_spec:.4f} x spec), L/D = {ld:.3f} (book polar {ld_spec:.3f}) at C_L {cl:.4f}; W {w0:.1f} -> "
-                f"{w1:.1f} N. Eq. 4.17 as printed (spec column) takes T = D and so leaves out the climb's work: "
-                f"with eq. 4.2's W sin(gamma) the range is R = (L/D) (V/c_t ln(W_takeoff/W_final) - dh), the climb "
-                f"of dh = {dh:.1f} m costing (L/D) dh = {ld * dh / 1000:.2f} km (as-flown column), about c_t H/V "
-                f"of the range with H the density scale height")
-        # fuel for the distance flown: V/c_t ln(W0/W1) = R/(L/D) + dh
-        w1_af = w0 * math.exp(-c * (f.range_m / ld + dh) / v)
-        w1_printed = w0 * math.exp(-f.range_m * c_spec / (v * ld_spec))
-        e_af = r_af / v
-        return (
-            CruiseRow("range (cruise-climb, eq. 4.17)", "m", f.range_m, r_printed, r_af, TOL_RANGE, note),
-            CruiseRow("fuel burned", "kg", f.fuel_used_kg, (w0 - w1_printed) / G0, (w0 - w1_af) / G0, TOL_FUEL,
-                      "fuel for the simulated distance: eq. 4.17 as printed (spec), and with the climb's work "
-                      "(as flown), V/c_t ln(W_takeoff/W_final) = R/(L/D) + dh"),
-            CruiseRow("endurance", "s", f.endurance_s, float(book.endurance_jet(c_spec, ld_spec, w0, w1)), e_af,
-                      TOL_ENDURANCE, "E = R/V at the constant speed: (L/D)/c_t ln(W_takeoff/W_final) as printed "
-                      "(spec), less (L/D) dh / V for the climb (as flown)"),
-            CruiseRow("final altitude", "m", altitude_end_m, h_book, h_book, TOL_CRUISE_CLIMB_ALTITUDE,
-                      f"constant V and C_L need rho to fall with W: rho_final = rho_start W_final/W_takeoff, the ISA "
-                      f"altitude of {rho0 * w1 / w0:.5f} kg/m3 (the autopilot's altitude target; the difference is "
-                      f"its tracking and geometric against geopotential height)", TOL_CRUISE_CLIMB_ALTITUDE),
-        )
-
-    # ------------------------------------------------------------------ report
-
-    def spec_rows(self, spec: AircraftSpec, num: Callable[[float], str]) -> list[tuple[str, str]]:
-        p = spec.propulsion
-        return [("propulsion", f"turbojet, {p.engines} x {num(p.static_thrust_n)} N static at sea level, idle "
-                               f"{num(p.idle_thrust_fraction)}, lapse sigma^{num(p.thrust_lapse_exponent)}"),
-                ("thrust specific fuel consumption c_t", f"{num(p.tsfc_kg_per_n_h)} kg/(N h)")]
-
-    def range_chart(self, cruise: FlightResult | None, book_ac: BookAircraft,
-                    prediction: BookPrediction) -> RangeChart:
-        """None: fig. 4.4 is the propeller aircraft's Breguet chart."""
-        return RangeChart("", None, "not drawn for a jet: fig. 4.4 is the propeller aircraft's Breguet range "
-                                    "(eq. 4.12); the jet's range rows are eq. 4.19")
-
-
-#: The turbojet kind.
-TURBOJET = Turbojet()
 
 
 # =============================================================================================
@@ -658,7 +400,7 @@ class TurbofanBook(TurbojetBook):
         """T_SL alpha(M, h) [N]."""
         return self.static_thrust_n * float(mattingly_lapse(altitude_m, mach_of(altitude_m, tas_mps)))
 
-    def power_available_w(self, a: BookAircraft, altitude_m: float, tas_mps):
+    def power_available_w(self, a: BookAirframe, altitude_m: float, tas_mps):
         """P_A = T(M, h) V (eq. 4.4), the thrust falling with Mach number [W]."""
         v = np.asarray(tas_mps, dtype=float)
         return self.static_thrust_n * mattingly_lapse(altitude_m, mach_of(altitude_m, v)) * v
@@ -672,7 +414,7 @@ class TurbofanBook(TurbojetBook):
         return TurbojetBook(tsfc_per_s=float(self.tsfc_at(altitude_m, tas_mps)), static_thrust_n=self.static_thrust_n,
                             thrust_lapse_exponent=math.nan)
 
-    def range_endurance(self, a: BookAircraft, density_kgm3: float, cl_min_power: float,
+    def range_endurance(self, a: BookAirframe, density_kgm3: float, cl_min_power: float,
                         max_lift_to_drag: float, speed_max_lift_to_drag_mps: float) -> BookRangeEndurance:
         """Eq. 4.19 with c_t at the speed of eq. 4.20, the endurance with c_t at (L/D)max, both at
         take-off weight and this density's ISA altitude."""
@@ -688,100 +430,62 @@ class TurbofanBook(TurbojetBook):
                                   "Mattingly's c_t at its speed and take-off weight, held constant")
 
 
-class Turbofan(Turbojet):
-    """The turbofan kind: the turbojet's FGTurbine, fuel system and flights, with Mattingly's
-    high-bypass thrust lapse in the engine file and its c_t(M, h) in the fuel system.
-    :data:`TURBOFAN` is the one instance."""
-
-    kind = "turbofan"
-    section = TurbofanSection
-    #: the best climb speed of a thrust falling with Mach lies lower than the turbojet's
-    climb_speed_factors = (1.15, 3.0)
-
-    def build(self, spec: AircraftSpec) -> TurbofanPropulsion:
-        return build_turbofan_propulsion(spec)
-
-    def max_thrust_n(self, spec: AircraftSpec, altitude_m: float, tas_mps: float) -> float:
-        """Full-throttle thrust T_SL alpha(M, h) at the condition [N]."""
-        from . import build_propulsion  # the cached build (the Mach check is not repeated)
-
-        return build_propulsion(spec).full_thrust_n(altitude_m, tas_mps)
-
-    def endurance_estimate_drag_s(self, spec: AircraftSpec, drag_n: float, tas_mps: float) -> float:
-        """The endurance at the stratosphere's c_t (the lowest the model gives at this speed), a bound [s]."""
-        from . import build_propulsion
-
-        c = build_propulsion(spec).tsfc_at(11000.0, tas_mps)
-        return spec.mass.fuel_kg / (float(c) / G0 * drag_n)
-
-    def book_propulsion(self, spec: AircraftSpec) -> TurbofanBook:
-        p = spec.propulsion
-        return TurbofanBook(tsfc_per_s=tsfc_per_s_from_kg_per_n_h(p.tsfc_kg_per_n_h),
-                            static_thrust_n=p.total_static_thrust_n, thrust_lapse_exponent=math.nan)
-
-    ceiling_note = ("uses Mattingly's high-bypass lapse T_SL delta_0 (1 - 0.49 sqrt(M) - ...) that FGTurbine realises "
-                    "and the level polar at take-off weight (L = W, all of T along the path); the simulated ceilings "
-                    "are extrapolated from climb curves at three altitudes, the highest at most 12 km")
-
-    def level_speed_note(self, t: TrimResult) -> str:
-        return f"as flown T = {t.thrust_n:.2f} N at full throttle (Mattingly's lapse with Mach at this speed)"
-
-    def power_available_as_flown_w(self, t: TrimResult, tas_mps):
-        """The thrust flown at full throttle, carried to other speeds by Mattingly's Mach lapse [W]."""
-        v = np.asarray(tas_mps, dtype=float)
-        h = t.altitude_m
-        ratio = mattingly_lapse(h, mach_of(h, v)) / mattingly_lapse(h, mach_of(h, t.tas_mps))
-        return t.thrust_n * ratio * v
-
-    def climb_note(self, t: TrimResult, book_ac: BookAircraft, altitude_m: float) -> str:
-        spec_t = book_ac.propulsion.thrust_available_n(altitude_m, t.tas_mps)
-        return (f"as flown T = {t.thrust_n:.2f} N (spec T_SL alpha(M, h) = {spec_t:.2f} N at Mach "
-                f"{mach_of(altitude_m, t.tas_mps):.3f}: FGTurbine realises Mattingly's lapse, the difference is the "
-                f"atmosphere JSBSim flies in)")
-
-    def _at_leg(self, book_ac: BookAircraft, figures: CruiseFigures) -> tuple[BookAircraft, str]:
-        """The book aircraft with the constant c_t of eq. 4.8 taken at the leg's mean condition."""
-        import dataclasses
-
-        h = altitude_for_density(figures.density_kgm3)
-        prop = book_ac.propulsion
-        assert isinstance(prop, TurbofanBook)
-        fixed = prop.at_condition(h, figures.tas_mean_mps)
-        note = (f"; spec c_t is Mattingly's c_t,SL (1 + 1.2 M) sqrt(theta) at the leg's mean Mach "
-                f"{mach_of(h, figures.tas_mean_mps):.3f} and {h:.0f} m, {fixed.tsfc_per_s:.5g} 1/s "
-                f"({fixed.tsfc_per_s / prop.tsfc_per_s:.3f} x sea-level static), held constant as the closed forms "
-                f"take it")
-        return dataclasses.replace(book_ac, propulsion=fixed), note
-
-    def cruise_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures,
-                           spec_tolerance: float | None, spec_note: str) -> tuple[CruiseRow, ...]:
-        """The turbojet's rows with c_t taken at the leg's mean Mach number and altitude."""
-        fixed, note = self._at_leg(book_ac, figures)
-        return tuple(dataclasses_replace_note(r, note) for r in
-                     super().cruise_comparisons(fixed, figures, spec_tolerance, spec_note))
-
-    def cruise_climb_comparisons(self, book_ac: BookAircraft, figures: CruiseFigures, altitude_start_m: float,
-                                 altitude_end_m: float) -> tuple[CruiseRow, ...]:
-        """The turbojet's cruise-climb rows with c_t taken at the leg's mean condition."""
-        fixed, note = self._at_leg(book_ac, figures)
-        return tuple(dataclasses_replace_note(r, note) for r in
-                     super().cruise_climb_comparisons(fixed, figures, altitude_start_m, altitude_end_m))
-
-    def spec_rows(self, spec: AircraftSpec, num: Callable[[float], str]) -> list[tuple[str, str]]:
-        p = spec.propulsion
-        return [("propulsion", f"turbofan, {p.engines} x {num(p.static_thrust_n)} N static at sea level, bypass ratio "
-                               f"{num(p.bypass_ratio)}, idle {num(p.idle_thrust_fraction)}, Mattingly's high-bypass "
-                               f"lapse"),
-                ("thrust specific fuel consumption c_t", f"{num(p.tsfc_kg_per_n_h)} kg/(N h) at sea-level static, "
-                                                         "x (1 + 1.2 M) sqrt(theta)")]
+# =============================================================================================
+# The power plant
+# =============================================================================================
 
 
-def dataclasses_replace_note(row: CruiseRow, extra: str) -> CruiseRow:
-    """``row`` with ``extra`` added to its note."""
-    import dataclasses
+@dataclass(frozen=True)
+class Turbine:
+    """The gas turbine as a power plant (:class:`uavflight.propulsion.parts.PowerPlant`): FGTurbine,
+    started after ``run_ic`` with JSBSim's instant start and stopped for a glide by its fuel
+    cut-off, drawing the fuel system's c_t x T. ``model`` is the turbojet's lapse sigma^n or the
+    turbofan's Mattingly lapse and c_t(M, h)."""
 
-    return dataclasses.replace(row, note=row.note + extra)
+    model: TurbojetPropulsion | TurbofanPropulsion
+    spinup_s: ClassVar[float] = 0.0  # JSBSim's instant start runs the engine at once
+    starts_running: ClassVar[bool] = True
 
+    def start(self, throttle: float) -> Sets:
+        """After ``run_ic``: the throttle, and ``propulsion/set-running`` -1, which starts every
+        engine (``FGTurbine::InitRunning`` clears the cut-off and sets N2 for the throttle)."""
+        return ((THROTTLE_CMD, throttle), (CUTOFF, 0.0), (SET_RUNNING, -1.0))
 
-#: The turbofan kind.
-TURBOFAN = Turbofan()
+    def restart(self) -> Sets:
+        """JSBSim's instant start (it clears the cut-off)."""
+        return ((CUTOFF, 0.0), (SET_RUNNING, -1.0))
+
+    def stop(self) -> Sets:
+        """Power off for a glide: the fuel cut off (held by the power system); FGTurbine gives no thrust."""
+        return ((CUTOFF, 1.0),)
+
+    def full_thrust_n(self, altitude_m: float, tas_mps: float) -> float:
+        """Full-throttle thrust at a condition: T_SL sigma^n whatever the speed (turbojet), T_SL
+        alpha(M, h) (turbofan) [N]."""
+        if isinstance(self.model, TurbofanPropulsion):
+            return self.model.full_thrust_n(altitude_m, tas_mps)
+        return self.model.full_thrust_n(altitude_m)
+
+    def speed_lapse_ratio(self, altitude_m: float, tas_mps, reference_tas_mps: float):
+        """Full thrust at ``tas_mps`` over that at ``reference_tas_mps`` [-]; None where the thrust
+        does not change with speed (the turbojet's sigma^n)."""
+        if not isinstance(self.model, TurbofanPropulsion):
+            return None
+        h = altitude_m
+        return mattingly_lapse(h, mach_of(h, tas_mps)) / mattingly_lapse(h, mach_of(h, reference_tas_mps))
+
+    def draw_rate(self, output: float, tas_mps: float) -> float:
+        """Fuel flow for a thrust ``output`` [N]: c_t T / g with the spec's c_t (turbojet), or with the
+        stratosphere's c_t at this speed, the lowest the model gives there, so a bound (turbofan) [kg/s]."""
+        if isinstance(self.model, TurbofanPropulsion):
+            c = float(self.model.tsfc_at(11000.0, tas_mps))
+        else:
+            c = self.model.tsfc_per_s
+        return c / G0 * output
+
+    def with_consumption(self, drawn: FuelFigures, history: History, time_s: np.ndarray,
+                         shaft_energy_j: float) -> FuelFigures:
+        """The as-flown c_t = fuel weight / int(T dt), eq. 4.8 integrated [1/s]."""
+        impulse = float(np.trapezoid(np.maximum(history["thrust_n"], 0.0), time_s))
+        fuel_used = drawn.fuel_used_kg
+        return dataclasses.replace(drawn, tsfc_per_s=fuel_used * G0 / impulse if impulse > 0 else math.nan)
