@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 import numpy as np
@@ -24,7 +24,7 @@ import numpy as np
 from . import properties as p
 from . import units as u
 from .atmosphere import density
-from .autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, THROTTLE_AIRSPEED, THROTTLE_OFF
+from .autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, PITCH_OFF, THROTTLE_AIRSPEED, THROTTLE_OFF
 from .executor import FlownPlan, fly_plan, open_session, trim, trimmed_session
 from .fdm import DEFAULT_DT_S, Recorder, Session
 from .figures import (
@@ -35,9 +35,10 @@ from .figures import (
     peak_of_parabola,
     stall_figures,
 )
-from .jsbsim_xml.script import AllOf, Prop, Set
+from .jsbsim_xml.script import AllOf, Expr, Prop, Set
 from .model import Aircraft
 from .plan import (
+    DISTANCE_END_M,
     STALL_FLOOR_FT,
     EndTest,
     InitialTrim,
@@ -49,6 +50,9 @@ from .plan import (
     condition,
     heading_hold,
     k,
+    pitch,
+    throttle_airspeed,
+    throttle_fixed,
     time_is_up,
     timer,
 )
@@ -440,6 +444,147 @@ def level_acceleration(ac: Aircraft, altitude_m: float, start: TrimResult, dt_s:
 
 
 # ------------------------------------------------------------------------------ plans
+#
+# Each maneuver's stages come from one builder below (climb_stage, cruise_stage, glide_stage,
+# stall_stages), which the main job's plan (climb_plan, ...) and a flight-test script's segment
+# (uavflight.flighttest.plan) both call. A builder is given how its stage takes over from the
+# flight before it: the pitch and throttle modes engaged then (off after a trim: the main job
+# enters every maneuver from the trim at its condition), the attitude the pitch loop engages from,
+# the altitude it holds (the planned one, or None: where the aircraft is). The caller adds what is
+# its own: bookkeeping sets (``sets``, applied with the stage's), end tests beside the
+# maneuver's (``extra_ends``), its options and notes.
+
+
+#: The pitch loop's reference where a stage engages it after a trim: the trimmed attitude
+ATTITUDE_NOW: Expr = Prop(p.THETA_RAD)
+
+
+def _after_trim() -> list[Set]:
+    """What a main-job maneuver sets beside its stage's own: wings level on the trimmed heading."""
+    return heading_hold(Prop(p.PSI_RAD))
+
+
+def energy_out_end(ac: Aircraft) -> EndTest:
+    """The stage ends when the usable fuel or battery energy is gone (the kind's end condition)."""
+    kind = kind_of(ac.spec)
+    return EndTest("energy_out", condition(*kind.energy_out(ac.spec)), kind.energy_out_message)
+
+
+def climb_stage(ac: Aircraft, to_altitude_m: float, tas_mps: float | None, max_time_s: float, dt_s: float, *,
+                pitch_before: int = PITCH_OFF, attitude: Expr = ATTITUDE_NOW, sets: Sequence[Set] = (),
+                extra_ends: Sequence[EndTest] = ()) -> Stage:
+    """Full throttle, airspeed held with elevator (at ``tas_mps``; None: the airspeed now) until
+    ``to_altitude_m``, the end of the usable fuel or battery energy, or ``max_time_s``. The pitch
+    loop engages from ``attitude`` (unless airspeed on elevator carries on from ``pitch_before``);
+    ``extra_ends`` are tested after reaching the altitude, before the energy."""
+    stage_sets = [*sets, *throttle_fixed(k(1)), *cl_hold(None), Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(tas_mps)),
+                  *pitch(PITCH_AIRSPEED, pitch_before, attitude), timer(max_time_s, dt_s)]
+    ends = (EndTest("ok", p.altitude_at_least(to_altitude_m), f"reached {to_altitude_m:g} m"), *extra_ends,
+            energy_out_end(ac),
+            time_is_up("time_limit", f"did not reach {to_altitude_m:g} m in {max_time_s:g} s"))
+    return Stage(tuple(stage_sets), ends, max_time_s)
+
+
+def leg_ends(ac: Aircraft, tas_mps: float, dt_s: float, *, time_s: float | None = None,
+             distance_m: float | None = None, reserve_fraction: float | None = None,
+             max_time_s: float | None = None) -> tuple[list[Set], tuple[EndTest, ...], float]:
+    """How a level leg ends: after ``time_s``, after ``distance_m`` over the ground (within
+    ``max_time_s``, default 4 x the distance at ``tas_mps``), or once ``reserve_fraction`` of the
+    usable fuel or battery energy is left (within ``max_time_s``, which it needs). The sets that
+    start the stage's clocks, its end tests, and its longest duration [s]."""
+    if time_s is not None:
+        return [timer(time_s, dt_s)], (time_is_up("ok", f"flew {time_s:g} s"), energy_out_end(ac)), time_s
+    if distance_m is not None:
+        limit = max_time_s or 4.0 * distance_m / tas_mps
+        sets = [Set(DISTANCE_END_M, p.distance_after(distance_m))]
+        ends: list[EndTest] = [EndTest("ok", p.distance_at_least(DISTANCE_END_M),
+                                       f"flew {distance_m:g} m over the ground"), energy_out_end(ac)]
+    else:
+        if reserve_fraction is None or max_time_s is None:
+            raise ValueError("a leg ends after a time, a distance, or at a reserve within a time limit")
+        kind = kind_of(ac.spec)
+        limit, sets = max_time_s, []
+        ends = [EndTest("ok", condition(*kind.reserve_reached(ac.spec, reserve_fraction)),
+                        f"until {reserve_fraction:.0%} of the usable {kind.energy_word} remained")]
+    ends.append(time_is_up("time_limit", f"did not reach its end in {limit:g} s"))
+    return [*sets, timer(limit, dt_s)], tuple(ends), limit
+
+
+def cruise_stage(ac: Aircraft, tas_mps: float | None, cl: float | None, ends: tuple[list[Set], tuple[EndTest, ...],
+                 float], *, climbing: bool = False, throttle_before: int = THROTTLE_OFF,
+                 throttle_feed: Expr | None = None, pitch_before: int = PITCH_OFF,
+                 attitude: Expr = ATTITUDE_NOW, altitude_m: float | None = None,
+                 sets: Sequence[Set] = ()) -> Stage:
+    """A level leg: altitude on elevator (held at ``altitude_m``; None: where the aircraft is),
+    airspeed on throttle (engaged from ``throttle_feed``, None: the throttle as it is, unless the
+    loop carries on from ``throttle_before``), for the constant ``cl`` at the current weight and
+    density when given (the Breguet flight), else at ``tas_mps``; ends as :func:`leg_ends` says.
+
+    ``climbing``: the cruise-climb of eq. 4.17 instead: the altitude target becomes the ISA
+    altitude of sigma_start W / W_start, both taken where the stage starts (bumpless), so that
+    with C_L held the airspeed target sqrt(2W/(rho S C_L)) stays constant too."""
+    clocks, end_tests, limit = ends
+    stage_sets = list(sets)
+    if throttle_before != THROTTLE_AIRSPEED:
+        stage_sets += (throttle_airspeed(throttle_before, throttle_feed) if throttle_feed is not None
+                       else [Set(p.AP_THROTTLE_MODE, k(THROTTLE_AIRSPEED))])
+    if climbing:
+        stage_sets += [Set(p.AP_CRUISE_CLIMB_SIGMA_REF, Prop(p.SIGMA)),
+                       Set(p.AP_CRUISE_CLIMB_WEIGHT_REF_LBS, Prop(p.WEIGHT_LBS)), Set(p.AP_CRUISE_CLIMB_ON, k(1))]
+    stage_sets += cl_hold(cl) if cl is not None else [*cl_hold(None), Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(tas_mps))]
+    stage_sets += [*pitch(PITCH_ALTITUDE, pitch_before, attitude, None if altitude_m is None else
+                          p.altitude_ft(altitude_m)), *clocks]
+    return Stage(tuple(stage_sets), end_tests, limit)
+
+
+def glide_stage(ac: Aircraft, tas_mps: float, max_time_s: float, dt_s: float, *, to_altitude_m: float | None = None,
+                pitch_before: int = PITCH_OFF, attitude: Expr = ATTITUDE_NOW, sets: Sequence[Set] = ()) -> Stage:
+    """Power off (the engine stopped, a motor unpowered; the propeller windmills), airspeed held
+    with elevator at ``tas_mps``, down to ``to_altitude_m`` within ``max_time_s`` or, with no
+    altitude, for ``max_time_s``."""
+    stage_sets = [*sets, *throttle_fixed(k(0)), *as_sets(kind_of(ac.spec).stop()), *cl_hold(None),
+                  Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(tas_mps)), *pitch(PITCH_AIRSPEED, pitch_before, attitude),
+                  timer(max_time_s, dt_s)]
+    if to_altitude_m is None:
+        # the target: the proportional airspeed loop flies a little below it (the figures say what was flown)
+        ends: tuple[EndTest, ...] = (time_is_up("ok", f"{max_time_s:.0f} s power off, airspeed target "
+                                                      f"{tas_mps:.2f} m/s"),)
+    else:
+        ends = (EndTest("ok", p.altitude_at_most(to_altitude_m), f"reached {to_altitude_m:g} m"),
+                time_is_up("time_limit", f"did not reach {to_altitude_m:g} m in {max_time_s:g} s"))
+    return Stage(tuple(stage_sets), ends, max_time_s)
+
+
+def stall_stages(ac: Aircraft, max_time_s: float, dt_s: float, *, pitch_before: int = PITCH_OFF,
+                 attitude: Expr = ATTITUDE_NOW, altitude_m: float | None = None,
+                 sets: Sequence[Set] = ()) -> list[Stage]:
+    """The certification stall entry (14 CFR 23.201): the autopilot's entry closes the throttle
+    from its demand now and, under altitude hold (from ``altitude_m``; None: where the aircraft
+    is), descends along the path that slows the aircraft at the entry rate; then
+    :data:`STALL_RECORD_AFTER_S` more once alpha passes the stall angle. The entry ends, not
+    stalled, :data:`STALL_HEIGHT_ALLOWANCE_M` below where it starts."""
+    alpha_stall = ac.aero.alpha_stall_rad
+    floor_ft = (p.altitude_less(STALL_HEIGHT_ALLOWANCE_M) if altitude_m is None
+                else p.altitude_ft(altitude_m - STALL_HEIGHT_ALLOWANCE_M))
+    entry = [*sets, Set(p.AP_STALL_ENTRY_THROTTLE, Prop(p.THROTTLE_DEMAND)),
+             *throttle_fixed(k(0)),  # the entry's ramp (the autopilot's throttle) now sets the throttle
+             *cl_hold(None), *pitch(PITCH_ALTITUDE, pitch_before, attitude,
+                                    None if altitude_m is None else p.altitude_ft(altitude_m)),
+             Set(p.AP_STALL_ENTRY_ON, k(1)), Set(STALL_FLOOR_FT, floor_ft), timer(max_time_s, dt_s)]
+    floor = f"lost {STALL_HEIGHT_ALLOWANCE_M:g} m"
+    below = p.altitude_below(STALL_FLOOR_FT)
+    return [
+        Stage(tuple(entry), (
+            EndTest("ok", p.alpha_above(alpha_stall), "alpha passed the stall"),
+            EndTest("stall_not_reached", below, f"{floor} before alpha reached the stall angle"),
+            time_is_up("time_limit", f"did not stall in {max_time_s:g} s"),
+        ), max_time_s),
+        Stage((timer(STALL_RECORD_AFTER_S, dt_s),), (
+            EndTest("ok", p.alpha_above(alpha_stall + STALL_PAST_RAD), "stalled"),
+            time_is_up("ok", "stalled"),
+            EndTest("ok", below, f"stalled; {floor}"),
+        ), STALL_RECORD_AFTER_S),
+    ]
 
 
 def _engage(pitch_mode: int, throttle_mode: int, altitude_m: float | None = None, tas_mps: float | None = None,
@@ -474,91 +619,61 @@ def _flown(ac: Aircraft, plan: Plan, progress: Progress | None) -> tuple[str, st
 def climb_plan(ac: Aircraft, from_altitude_m: float, to_altitude_m: float, tas_mps: float, gamma_rad: float,
                dt_s: float = DEFAULT_DT_S, sample_s: float = 1.0, max_time_s: float = 7200.0) -> Plan:
     """Full throttle from a steady climb trimmed at ``gamma_rad``, airspeed held with elevator, to
-    ``to_altitude_m``; ends short of it where the climb rate falls below 25 ft/min, or when the
-    usable fuel or battery energy is gone (``energy_out``, not a descent to the ground after)."""
-    kind = kind_of(ac.spec)
-    sets = [Set(p.THROTTLE_CMD, k(1)), *_engage(PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=tas_mps), timer(max_time_s, dt_s)]
-    ends = (EndTest("ok", p.altitude_at_least(to_altitude_m), f"reached {to_altitude_m:.0f} m"),
-            EndTest("ceiling", AllOf((p.altitude_above(from_altitude_m + CLIMB_CEILING_AFTER_M),
-                                      p.climb_rate_below(CLIMB_CEILING_RATE_MPS))), "ceiling"),
-            EndTest("energy_out", condition(*kind.energy_out(ac.spec)), "energy_out"),
-            time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
-    return _plan("climb", from_altitude_m, tas_mps, gamma_rad, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s)
+    ``to_altitude_m`` (:func:`climb_stage`); ends short of it where the climb rate falls below
+    25 ft/min, or when the usable fuel or battery energy is gone (``energy_out``, not a descent to
+    the ground after)."""
+    ceiling = EndTest("ceiling", AllOf((p.altitude_above(from_altitude_m + CLIMB_CEILING_AFTER_M),
+                                        p.climb_rate_below(CLIMB_CEILING_RATE_MPS))), "ceiling")
+    stage = climb_stage(ac, to_altitude_m, tas_mps, max_time_s, dt_s, sets=_after_trim(), extra_ends=(ceiling,))
+    return _plan("climb", from_altitude_m, tas_mps, gamma_rad, [stage], dt_s, sample_s)
 
 
 def cruise_plan(ac: Aircraft, altitude_m: float, tas_mps: float, cl: float | None, reserve_fraction: float,
                 max_time_s: float, dt_s: float = CRUISE_DT_S, sample_s: float = 10.0, name: str = "cruise") -> Plan:
-    """Level cruise from a trim at ``tas_mps``: altitude on elevator, airspeed on throttle (for the
-    constant ``cl`` at the current weight when given), until the usable energy less the reserve
-    is gone. A constant-speed propeller flies it at its cruise rpm, trimmed and flown (the lever
-    back, :func:`uavflight.propulsion.propeller.propeller_lever`)."""
-    kind = kind_of(ac.spec)
-    sets = [*_engage(PITCH_ALTITUDE, THROTTLE_AIRSPEED, altitude_m=altitude_m, tas_mps=tas_mps, cl=cl),
-            *as_sets(propeller_lever(ac.spec, cruise=True)), timer(max_time_s, dt_s)]
-    ends = (EndTest("ok", condition(*kind.reserve_reached(ac.spec, reserve_fraction)), "ok"),
-            time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
-    return _plan(name, altitude_m, tas_mps, 0.0, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s,
-                 cruise_rpm=True)
+    """Level cruise from a trim at ``tas_mps`` (:func:`cruise_stage`): altitude on elevator,
+    airspeed on throttle (for the constant ``cl`` at the current weight when given), until the
+    usable energy less the reserve is gone. A constant-speed propeller flies it at its cruise
+    rpm, trimmed and flown (the lever back, :func:`uavflight.propulsion.propeller.propeller_lever`)."""
+    ends = leg_ends(ac, tas_mps, dt_s, reserve_fraction=reserve_fraction, max_time_s=max_time_s)
+    stage = cruise_stage(ac, tas_mps, cl, ends, altitude_m=altitude_m,
+                         sets=[*_after_trim(), *as_sets(propeller_lever(ac.spec, cruise=True))])
+    return _plan(name, altitude_m, tas_mps, 0.0, [stage], dt_s, sample_s, cruise_rpm=True)
 
 
 def cruise_climb_plan(ac: Aircraft, altitude_m: float, tas_mps: float, reserve_fraction: float, max_time_s: float,
                       dt_s: float = CRUISE_DT_S, sample_s: float = 10.0) -> Plan:
-    """The cruise-climb of eq. 4.17: from a level trim at ``tas_mps``, airspeed held on throttle and
-    the altitude on elevator at the ISA altitude of sigma_start x W / W_start, so that V and C_L stay
-    constant as the weight falls (the book's remark that eq. 4.17 implies a rising altitude), until
-    the usable fuel less the reserve is gone.
+    """The cruise-climb of eq. 4.17 (:func:`cruise_stage`, climbing): from a level trim at
+    ``tas_mps``, airspeed held on throttle and the altitude on elevator at the ISA altitude of
+    sigma_start x W / W_start, so that V and C_L stay constant as the weight falls (the book's
+    remark that eq. 4.17 implies a rising altitude), until the usable fuel less the reserve is gone.
 
     Left to itself at a fixed throttle a jet whose thrust goes as sigma does tend to this climb
     (T / W then stays constant), but with a time constant W / (V d(D - T)/dh) of about an hour for
     the bundled target drone, as long as its whole flight: the autopilot flies the climb instead.
     """
-    kind = kind_of(ac.spec)
-    sets = [Set(p.AP_CRUISE_CLIMB_SIGMA_REF, Prop(p.SIGMA)), Set(p.AP_CRUISE_CLIMB_WEIGHT_REF_LBS, Prop(p.WEIGHT_LBS)),
-            Set(p.AP_CRUISE_CLIMB_ON, k(1)),
-            *_engage(PITCH_ALTITUDE, THROTTLE_AIRSPEED, altitude_m=altitude_m, tas_mps=tas_mps),
-            timer(max_time_s, dt_s)]
-    ends = (EndTest("ok", condition(*kind.reserve_reached(ac.spec, reserve_fraction)), "ok"),
-            time_is_up("time_limit", f"flew the full {max_time_s:.0f} s"))
-    return _plan("cruise_climb", altitude_m, tas_mps, 0.0, [Stage(tuple(sets), ends, max_time_s)], dt_s, sample_s)
+    ends = leg_ends(ac, tas_mps, dt_s, reserve_fraction=reserve_fraction, max_time_s=max_time_s)
+    stage = cruise_stage(ac, tas_mps, None, ends, climbing=True, altitude_m=altitude_m, sets=_after_trim())
+    return _plan("cruise_climb", altitude_m, tas_mps, 0.0, [stage], dt_s, sample_s)
 
 
 def glide_plan(ac: Aircraft, altitude_m: float, tas_mps: float, duration_s: float = 120.0,
                dt_s: float = DEFAULT_DT_S, sample_s: float = 0.5, gamma_rad: float = 0.0) -> Plan:
-    """Power off from a trim on the path ``gamma_rad`` (level by default; the engine stopped, a
-    motor unpowered; the propeller windmills), airspeed held with elevator, for ``duration_s``.
-    A constant-speed propeller's lever goes back with the power, as a pilot pulls it to low rpm
-    (coarse pitch) to cut the windmilling propeller's drag in an engine-out glide (IFR Magazine,
-    "Extending the Glide", ifr-magazine.com/technique/extending-the-glide)."""
-    sets = [Set(p.THROTTLE_CMD, k(0)), *as_sets(kind_of(ac.spec).stop()),
-            *as_sets(propeller_lever(ac.spec, cruise=True)),
-            *_engage(PITCH_AIRSPEED, THROTTLE_OFF, tas_mps=tas_mps), timer(duration_s, dt_s)]
-    # the target: the proportional airspeed loop flies a little below it (the figures say what was flown)
-    ends = (time_is_up("ok", f"{duration_s:.0f} s power off, airspeed target {tas_mps:.2f} m/s"),)
-    return _plan("glide", altitude_m, tas_mps, gamma_rad, [Stage(tuple(sets), ends, duration_s)], dt_s, sample_s)
+    """Power off from a trim on the path ``gamma_rad`` (level by default), airspeed held with
+    elevator, for ``duration_s`` (:func:`glide_stage`). A constant-speed propeller's lever goes
+    back with the power, as a pilot pulls it to low rpm (coarse pitch) to cut the windmilling
+    propeller's drag in an engine-out glide (IFR Magazine, "Extending the Glide",
+    ifr-magazine.com/technique/extending-the-glide)."""
+    stage = glide_stage(ac, tas_mps, duration_s, dt_s,
+                        sets=[*_after_trim(), *as_sets(propeller_lever(ac.spec, cruise=True))])
+    return _plan("glide", altitude_m, tas_mps, gamma_rad, [stage], dt_s, sample_s)
 
 
 def stall_plan(ac: Aircraft, altitude_m: float, tas_mps: float, dt_s: float = DEFAULT_DT_S, sample_s: float = 0.05,
                max_time_s: float = 180.0, gamma_rad: float = 0.0) -> Plan:
-    """The certification stall entry from a trim on the path ``gamma_rad`` (level by default;
-    descending where level flight is beyond the engine): the autopilot's entry closes the throttle
-    and, under altitude hold, descends along the path that slows the aircraft at the entry rate;
-    then :data:`STALL_RECORD_AFTER_S` more once alpha passes the stall angle."""
-    alpha_stall = ac.aero.alpha_stall_rad
-    entry = [*_engage(PITCH_ALTITUDE, THROTTLE_OFF, altitude_m=altitude_m),
-             Set(p.AP_STALL_ENTRY_THROTTLE, Prop(p.THROTTLE_POS)),
-             Set(p.THROTTLE_CMD, k(0)),  # the entry's ramp (the autopilot's throttle) now sets the throttle
-             Set(p.AP_STALL_ENTRY_ON, k(1)),
-             Set(STALL_FLOOR_FT, p.altitude_ft(altitude_m - STALL_HEIGHT_ALLOWANCE_M)),
-             timer(max_time_s, dt_s)]
-    floor = p.altitude_below(STALL_FLOOR_FT)
-    stages = [
-        Stage(tuple(entry), (EndTest("ok", p.alpha_above(alpha_stall), "alpha passed the stall"),
-                             EndTest("stall_not_reached", floor, "stall_not_reached"),
-                             time_is_up("time_limit", "time_limit")), max_time_s),
-        Stage((timer(STALL_RECORD_AFTER_S, dt_s),), (EndTest("ok", p.alpha_above(alpha_stall + STALL_PAST_RAD), "ok"),
-                                                    time_is_up("ok", "ok"), EndTest("ok", floor, "ok")),
-              STALL_RECORD_AFTER_S),
-    ]
+    """The certification stall entry (:func:`stall_stages`) from a trim on the path ``gamma_rad``
+    (level by default; descending where level flight is beyond the engine), altitude held at
+    ``altitude_m``."""
+    stages = stall_stages(ac, max_time_s, dt_s, altitude_m=altitude_m, sets=_after_trim())
     return _plan("stall", altitude_m, tas_mps, gamma_rad, stages, dt_s, sample_s, allow_stall=True)
 
 
@@ -937,8 +1052,8 @@ def stall(ac: Aircraft, altitude_m: float, dt_s: float = DEFAULT_DT_S, sample_s:
     (sin gamma = ((T - D)/m + rate) / g: descending gently, since idle drag alone slows faster).
     The aircraft loses some tens of metres before the stall; the run ends
     :data:`STALL_RECORD_AFTER_S` after alpha first passes the stall angle, or once alpha is
-    :data:`STALL_PAST_RAD` past it. The entry runs inside JSBSim, so a flight-test ``stall``
-    segment and its exported script fly the same one.
+    :data:`STALL_PAST_RAD` past it. The entry runs inside JSBSim, and its stages are
+    :func:`stall_stages`', so a flight-test ``stall`` segment and an exported script fly the same one.
 
     Figures: :func:`~uavflight.figures.stall_figures` (C_Lmax and the 1-g stall speed, the book's;
     the minimum speed and the entry rate, the certification definition a handbook prints). Trim's

@@ -105,5 +105,5 @@ def segment_figures(ac: Aircraft, seg: Segment, h: TimeHistory) -> SegmentFigure
         # as maneuvers.glide: the second half
         return replace(common, glide=glide_figures(h, ratio_not_gliding=math.inf))
     if isinstance(seg, StallSegment):
-        return replace(common, stall=stall_figures(ac, h))  # as maneuvers.stall, which flies the same entry
+        return replace(common, stall=stall_figures(ac, h))  # maneuvers.stall's figures of the same stages
     return common

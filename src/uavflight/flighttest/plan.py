@@ -5,6 +5,12 @@ it starts, the tests that end it), given the flight so far: which autopilot mode
 whether the engine is stopped, the airspeed and path angle last trimmed or commanded. A new
 segment kind is one builder registered in :data:`BUILDERS`.
 
+A climb, cruise (loiter, cruise-climb), glide or stall segment takes its stages from the builder
+the main job's maneuver uses (:func:`uavflight.maneuvers.climb_stage`, ``cruise_stage`` with
+``leg_ends``, ``glide_stage``, ``stall_stages``), handing it the modes engaged so far and the
+feed-forward below; the segment adds only what a script has: its bookkeeping sets, the stick
+centred, a stopped engine restarted, its end conditions and its notes.
+
 Feed-forward values come from trims at the planned conditions (targets, full-fuel weight), so the
 loops start near the new steady state: a climb's pitch attitude from the steady full-throttle
 climb, a cruise's throttle from the level trim, a glide's path angle from the book's polar. Where
@@ -26,20 +32,21 @@ from ..autopilot import PITCH_AIRSPEED, PITCH_ALTITUDE, PITCH_OFF, THROTTLE_AIRS
 from ..executor import HEADING_RAD
 from ..jsbsim_xml.script import Expr, Prop, Set, Sum
 from ..maneuvers import (
-    STALL_HEIGHT_ALLOWANCE_M,
-    STALL_PAST_RAD,
-    STALL_RECORD_AFTER_S,
+    climb_stage,
     cruise_lift_coefficient,
+    cruise_stage,
+    energy_out_end,
+    glide_stage,
+    leg_ends,
     loiter_lift_coefficient,
+    stall_stages,
     steady_climb,
     trim,
 )
 from ..model import Aircraft
 from ..plan import (
-    DISTANCE_END_M,
     ELEVATOR_BASE,
     SEGMENT_PROP,
-    STALL_FLOOR_FT,
     EndTest,
     InitialTrim,
     Plan,
@@ -47,7 +54,6 @@ from ..plan import (
     Stage,
     TrimStep,
     as_sets,
-    condition,
     heading_hold,
     k,
     pitch,
@@ -112,7 +118,7 @@ class _PlanState:
     notes: list[str] = field(default_factory=list)
 
     def energy_out(self) -> EndTest:
-        return EndTest("energy_out", condition(*self.kind.energy_out(self.ac.spec)), self.kind.energy_out_message)
+        return energy_out_end(self.ac)
 
     def restart(self) -> list[Set]:
         """A stopped engine started again (a piston after a glide); nothing for a motor."""
@@ -162,15 +168,10 @@ def _climb(seg: ClimbSegment, f: _PlanState, sets: list[Set]) -> _Built:
         theta = Prop(p.THETA_RAD)
         f.notes.append(f"{seg.name}: no steady climb at {f.start_m:g} m, {v:g} m/s ({point.message}); the "
                        "climb starts from the current attitude")
-    sets += [*f.restart(), *throttle_fixed(k(1)), Set(p.AP_CL_HOLD_ON, k(0)),
-             Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(None if seg.tas_mps is None else v)),
-             *pitch(PITCH_AIRSPEED, f.pitch, theta), Set(p.ELEVATOR_CMD, k(0)), timer(seg.max_time_s, f.dt)]
+    stage = climb_stage(f.ac, seg.to_altitude_m, seg.tas_mps, seg.max_time_s, f.dt, pitch_before=f.pitch,
+                        attitude=theta, sets=[*sets, *f.restart(), Set(p.ELEVATOR_CMD, k(0))])
     f.engine_off, f.pitch, f.throttle, f.tas_mps = False, PITCH_AIRSPEED, THROTTLE_OFF, v
-    return _Built([Stage(tuple(sets), (
-        EndTest("ok", p.altitude_at_least(seg.to_altitude_m), f"reached {seg.to_altitude_m:g} m"),
-        f.energy_out(),
-        time_is_up("time_limit", f"did not reach {seg.to_altitude_m:g} m in {seg.max_time_s:g} s"),
-    ), seg.max_time_s)])
+    return _Built([stage])
 
 
 def _cruise(seg: CruiseSegment, f: _PlanState, sets: list[Set]) -> _Built:
@@ -181,51 +182,29 @@ def _cruise(seg: CruiseSegment, f: _PlanState, sets: list[Set]) -> _Built:
     elif cl is None and seg.tas_mps is None:
         cl = cruise_lift_coefficient(ac)
     v = seg.tas_mps if seg.tas_mps is not None else ac.speed_for_cl_mps(cl, f.start_m)
+    feed: Expr | None = None
     if f.throttle != THROTTLE_AIRSPEED:
         level = trim(ac, f.start_m, v)
         if level.success:
-            feed: Expr = k(level.throttle)
+            feed = k(level.throttle)
             f.notes.append(f"{seg.name}: throttle {level.throttle:.4f} from the level trim at {f.start_m:g} m, "
                            f"{v:.3f} m/s")
         else:
             feed = Prop(p.THROTTLE_POS)
             f.notes.append(f"{seg.name}: no level trim at {f.start_m:g} m, {v:.3f} m/s ({level.message}); "
                            "the throttle starts where it is")
-    else:
-        feed = Prop(p.THROTTLE_CMD)
-    sets += [*f.restart(), *throttle_airspeed(f.throttle, feed)]
-    if seg.kind == "cruise_climb":
-        # eq. 4.17's climb, as maneuvers.cruise_climb_plan flies it: the altitude target becomes the
-        # ISA altitude of sigma_start W / W_start, both taken where the segment starts (bumpless);
-        # with C_L held the airspeed target sqrt(2W/(rho S C_L)) then stays constant too
-        sets += [Set(p.AP_CRUISE_CLIMB_SIGMA_REF, Prop(p.SIGMA)), Set(p.AP_CRUISE_CLIMB_WEIGHT_REF_LBS,
-                                                                     Prop(p.WEIGHT_LBS)),
-                 Set(p.AP_CRUISE_CLIMB_ON, k(1))]
-        f.cruise_climb = True
-    if cl is not None:
-        sets += [Set(p.AP_CL_CMD, k(cl)), Set(p.AP_CL_HOLD_ON, k(1))]
-    else:
-        sets += [Set(p.AP_CL_HOLD_ON, k(0)), Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(v))]
-    sets += [*pitch(PITCH_ALTITUDE, f.pitch, p.LEVEL_THETA), Set(p.ELEVATOR_CMD, k(0))]
+    climbing = seg.kind == "cruise_climb"
+    max_time_s = seg.max_time_s
+    if seg.time_s is None and seg.distance_m is None:  # to a reserve: within the script's default limit
+        max_time_s = max_time_s or DEFAULT_RESERVE_MAX_S
+    ends = leg_ends(ac, v, f.dt, time_s=seg.time_s, distance_m=seg.distance_m, reserve_fraction=seg.reserve_fraction,
+                    max_time_s=max_time_s)
+    stage = cruise_stage(ac, v, cl, ends, climbing=climbing, throttle_before=f.throttle, throttle_feed=feed,
+                         pitch_before=f.pitch, attitude=p.LEVEL_THETA,
+                         sets=[*sets, *f.restart(), Set(p.ELEVATOR_CMD, k(0))])
+    f.cruise_climb = climbing
     f.engine_off, f.pitch, f.throttle, f.tas_mps = False, PITCH_ALTITUDE, THROTTLE_AIRSPEED, v
-    ends: list[EndTest] = []
-    if seg.time_s is not None:
-        limit = seg.time_s
-        sets.append(timer(seg.time_s, f.dt))
-        ends += [time_is_up("ok", f"flew {seg.time_s:g} s"), f.energy_out()]
-    else:
-        if seg.distance_m is not None:
-            limit = seg.max_time_s or 4.0 * seg.distance_m / v
-            sets.append(Set(DISTANCE_END_M, p.distance_after(seg.distance_m)))
-            ends += [EndTest("ok", p.distance_at_least(DISTANCE_END_M), f"flew {seg.distance_m:g} m over the ground"),
-                     f.energy_out()]
-        else:
-            limit = seg.max_time_s or DEFAULT_RESERVE_MAX_S
-            what = f"until {seg.reserve_fraction:.0%} of the usable {f.kind.energy_word} remained"
-            ends.append(EndTest("ok", condition(*f.kind.reserve_reached(ac.spec, seg.reserve_fraction)), what))
-        sets.append(timer(limit, f.dt))
-        ends.append(time_is_up("time_limit", f"did not reach its end in {limit:g} s"))
-    return _Built([Stage(tuple(sets), tuple(ends), limit)])
+    return _Built([stage])
 
 
 def _glide(seg: GlideSegment, f: _PlanState, sets: list[Set]) -> _Built:
@@ -237,44 +216,19 @@ def _glide(seg: GlideSegment, f: _PlanState, sets: list[Set]) -> _Built:
     gamma_est = -math.atan((ac.aero.cd0 + ac.aero.k_induced * cl_v**2) / cl_v)  # tan(gamma) = -D/L
     f.notes.append(f"{seg.name}: path angle {math.degrees(gamma_est):.3f} deg from the book's polar at C_L "
                    f"{cl_v:.3f} as the attitude's feed-forward")
-    stop = as_sets(f.kind.stop())
-    sets += [*throttle_fixed(k(0)), *stop]
-    f.engine_off = f.engine_off or bool(stop)
-    sets += [Set(p.AP_CL_HOLD_ON, k(0)), Set(p.AP_AIRSPEED_CMD_FPS, p.tas_fps(v)),
-             *pitch(PITCH_AIRSPEED, f.pitch, Sum((p.LEVEL_THETA, k(gamma_est)))),
-             Set(p.ELEVATOR_CMD, k(0)), timer(seg.max_time_s, f.dt)]
+    stage = glide_stage(ac, v, seg.max_time_s, f.dt, to_altitude_m=seg.to_altitude_m, pitch_before=f.pitch,
+                        attitude=Sum((p.LEVEL_THETA, k(gamma_est))), sets=[*sets, Set(p.ELEVATOR_CMD, k(0))])
+    f.engine_off = f.engine_off or bool(f.kind.stop())
     f.pitch, f.throttle, f.tas_mps = PITCH_AIRSPEED, THROTTLE_OFF, v
-    return _Built([Stage(tuple(sets), (
-        EndTest("ok", p.altitude_at_most(seg.to_altitude_m), f"reached {seg.to_altitude_m:g} m"),
-        time_is_up("time_limit", f"did not reach {seg.to_altitude_m:g} m in {seg.max_time_s:g} s"),
-    ), seg.max_time_s)])
+    return _Built([stage])
 
 
 def _stall(seg: StallSegment, f: _PlanState, sets: list[Set]) -> _Built:
-    # maneuvers.stall's entry (14 CFR 23.201): the autopilot's stall entry closes the throttle from
-    # its setting now and, under altitude hold, flies the descending path of a 0.9 kt/s deceleration
-    # from the altitude held (the one held on, or the altitude now when altitude hold engages here);
-    # then STALL_RECORD_AFTER_S more once alpha passes the stall
-    alpha_stall = f.ac.aero.alpha_stall_rad
-    sets += [Set(p.AP_STALL_ENTRY_THROTTLE, Prop(p.THROTTLE_DEMAND)), *throttle_fixed(k(0)),
-             Set(p.AP_CL_HOLD_ON, k(0)), *pitch(PITCH_ALTITUDE, f.pitch, p.LEVEL_THETA), Set(p.ELEVATOR_CMD, k(0)),
-             Set(p.AP_STALL_ENTRY_ON, k(1)), Set(STALL_FLOOR_FT, p.altitude_less(STALL_HEIGHT_ALLOWANCE_M)),
-             timer(seg.max_time_s, f.dt)]
+    # altitude hold engages here from where the aircraft is (or carries on from the segment before)
+    stages = stall_stages(f.ac, seg.max_time_s, f.dt, pitch_before=f.pitch, attitude=p.LEVEL_THETA,
+                          sets=[*sets, Set(p.ELEVATOR_CMD, k(0))])
     f.pitch, f.throttle = PITCH_ALTITUDE, THROTTLE_OFF
-    floor = f"lost {STALL_HEIGHT_ALLOWANCE_M:g} m"
-    below = p.altitude_below(STALL_FLOOR_FT)
-    return _Built([
-        Stage(tuple(sets), (
-            EndTest("ok", p.alpha_above(alpha_stall), "alpha passed the stall"),
-            EndTest("stall_not_reached", below, f"{floor} before alpha reached the stall angle"),
-            time_is_up("time_limit", f"did not stall in {seg.max_time_s:g} s"),
-        ), seg.max_time_s),
-        Stage((timer(STALL_RECORD_AFTER_S, f.dt),), (
-            EndTest("ok", p.alpha_above(alpha_stall + STALL_PAST_RAD), "stalled"),
-            time_is_up("ok", "stalled"),
-            EndTest("ok", below, f"stalled; {floor}"),
-        ), STALL_RECORD_AFTER_S),
-    ], allow_stall=True)
+    return _Built(stages, allow_stall=True)
 
 
 def _doublet(seg: ElevatorDoublet, f: _PlanState, sets: list[Set]) -> _Built:
