@@ -5,9 +5,10 @@ curves at several altitudes (giving the best-climb speed and both ceilings), the
 speed, a climb to the cruise altitude, a range cruise at constant (L/D)max C_L, an endurance
 loiter, a power-off glide and a stall, then sets every figure beside the book.
 
-The job is a set of named flights (:data:`FLIGHTS`), each with the flights whose results it needs
-(the climb leg flies at the sea-level curve's best-climb speed; the third climb curve is placed
-from the first two). :func:`fly_flights` flies any subset of them, in order in this process or
+The job is a set of named flights (:func:`flights_for`), each with the flights whose results it
+needs (the climb leg flies at the sea-level curve's best-climb speed; the third climb curve is
+placed from the first two), the comparison rows its result gives and the segments it adds to the
+report (:class:`Flight`). :func:`fly_flights` flies any subset of them, in order in this process or
 side by side on an executor of :mod:`uavflight.parallel` (``uavflight run -j N``): each flight is
 one JSBSim session of its own, so the figures do not depend on where or in which order it flew.
 """
@@ -42,7 +43,7 @@ from .maneuvers import (
     trim,
 )
 from .model import Aircraft
-from .predict import BookPrediction, book_aircraft_from_spec, predict
+from .predict import BookAircraft, BookPrediction, book_aircraft_from_spec, predict
 from .results import (
     Ceilings,
     ClimbCurve,
@@ -78,9 +79,25 @@ class MissionPlan:
     legs: str = "flown"
 
 
+#: ``rows(ac, book_ac, prediction, result, flown)``: a flight's comparison rows from its ``result``
+#: (``flown``: every flight of the job flown, by name, for rows that need several)
+Rows = Callable[[Aircraft, BookAircraft, BookPrediction, Any, Mapping[str, Any]], list[Comparison]]
+
+
+def _no_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, result: Any,
+             flown: Mapping[str, Any]) -> list[Comparison]:
+    return []
+
+
+def _no_segments(result: Any) -> dict[str, FlightResult]:
+    return {}
+
+
 @dataclass(frozen=True)
 class Flight:
-    """One flight of the main job: what it needs of the others, and how it flies."""
+    """One flight of the main job: what it needs of the others, how it flies, the comparison rows
+    its result gives and the time-history segments it adds to the report, so that a flight is
+    added in one place (:func:`flights_for`)."""
 
     name: str
     needs: tuple[str, ...]
@@ -88,6 +105,11 @@ class Flight:
     fly: Callable[[Aircraft, MissionPlan, BookPrediction, Mapping[str, Any], Progress | None], Any]
     #: the share of the main job's time it takes, for scheduling the longest first (sentinel, 1 core)
     weight: float
+    #: its rows of the comparison with the book (:mod:`uavflight.compare`)
+    rows: Rows = _no_rows
+    #: ``segments(result)``: its flown segments by the report's name (``MissionResult.flights``:
+    #: the report's flight segments, their figures and time histories)
+    segments: Callable[[Any], dict[str, FlightResult]] = _no_segments
 
 
 def _fly_trims(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, needed, progress) -> tuple[TrimResult, ...]:
@@ -119,6 +141,19 @@ def _curve(i: int) -> Callable[..., ClimbCurve]:
     return fly
 
 
+def _curve_rows(i: int) -> Rows:
+    def rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, curve: ClimbCurve,
+             flown: Mapping[str, Any]) -> list[Comparison]:
+        out = cmp.compare_climb_curve(ac, book_ac, curve, predict(book_ac, curve.altitude_m))
+        names = [n for n in flown if n.startswith("climb curve ")]
+        if len(names) >= 2 and names[-1] == f"climb curve {i}":  # the ceilings, after the last curve flown
+            ok = [flown[n] for n in names if flown[n].status == "ok"]
+            out += cmp.compare_ceilings(book_ac, ceilings_of(flown), ok, prediction, cmp.elevator_drag_area(ac))
+        return out
+    rows.__qualname__ = rows.__name__ = f"climb_curve_rows_{i}"
+    return rows
+
+
 def _fly_vmax(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, needed, progress) -> LevelSpeed:
     vs = ac.stall_speed_mps(0.0)
     v_top = prediction.max_level_speed_mps or 2.5 * vs
@@ -129,6 +164,33 @@ def _fly_climb(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, need
     c0: ClimbCurve = needed["climb curve 0"]
     best_v = c0.best_climb_tas_mps if math.isfinite(c0.best_climb_tas_mps) else 1.3 * ac.stall_speed_mps(0.0)
     return climb(ac, 0.0, plan.cruise_altitude_m, best_v, progress=progress)
+
+
+def _vmax_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, r: LevelSpeed,
+               flown: Mapping[str, Any]) -> list[Comparison]:
+    return cmp.compare_level_speed(ac, book_ac, r, prediction)
+
+
+def _climb_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, r: FlightResult,
+                flown: Mapping[str, Any]) -> list[Comparison]:
+    return cmp.compare_climb_leg(book_ac, r, cmp.elevator_drag_area(ac))
+
+
+def _leg_rows(leg: str) -> Rows:
+    """A cruise or loiter leg's rows; none for a loiter that is the cruise (no history of its own)."""
+    def rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, r: FlightResult,
+             flown: Mapping[str, Any]) -> list[Comparison]:
+        return cmp.compare_cruise(ac, book_ac, r, leg) if len(r.history) else []
+    rows.__qualname__ = rows.__name__ = f"{leg}_rows"
+    return rows
+
+
+def _segment(name: str) -> Callable[[FlightResult], dict[str, FlightResult]]:
+    """The flight's result as the report's segment ``name``."""
+    def segments(r: FlightResult) -> dict[str, FlightResult]:
+        return {name: r}
+    segments.__qualname__ = segments.__name__ = f"{name}_segment"
+    return segments
 
 
 LEGS = ("flown", "quasi_steady")
@@ -165,6 +227,11 @@ def _fly_cruise_climb(ac: Aircraft, plan: MissionPlan, prediction: BookPredictio
     return cruise_climb(ac, plan.cruise_altitude_m, reserve_fraction=plan.reserve_fraction, progress=progress)
 
 
+def _cruise_climb_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, r: FlightResult,
+                       flown: Mapping[str, Any]) -> list[Comparison]:
+    return cmp.compare_cruise_climb(ac, book_ac, r)
+
+
 def _fly_glides(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, needed,
                 progress) -> tuple[GlideSearch, FlightResult]:
     glides = best_glide(ac, plan.glide_altitude_m, progress=progress)
@@ -173,6 +240,21 @@ def _fly_glides(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, nee
     v_ld = ac.speed_for_max_lift_to_drag_mps(plan.glide_altitude_m)
     one = min(flown, key=lambda gf: abs(gf[1].tas_mps - v_ld))[0] if flown else glide(ac, plan.glide_altitude_m)
     return glides, one
+
+
+def _glides_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction,
+                 r: tuple[GlideSearch, FlightResult], flown: Mapping[str, Any]) -> list[Comparison]:
+    glides, one = r
+    return [*cmp.compare_glide(ac, book_ac, one), *cmp.compare_best_glide(book_ac, glides)]
+
+
+def _glide_segment(r: tuple[GlideSearch, FlightResult]) -> dict[str, FlightResult]:
+    return {"glide": r[1]}  # the glide flown nearest the book's best-glide speed
+
+
+def _stall_rows(ac: Aircraft, book_ac: BookAircraft, prediction: BookPrediction, r: FlightResult,
+                flown: Mapping[str, Any]) -> list[Comparison]:
+    return cmp.compare_stall(ac, book_ac, r)
 
 
 def _fly_stall(ac: Aircraft, plan: MissionPlan, prediction: BookPrediction, needed, progress) -> FlightResult:
@@ -184,19 +266,21 @@ def flights_for(ac: Aircraft, plan: MissionPlan) -> dict[str, Flight]:
     n_curves = len(plan.climb_altitudes_m) if plan.climb_altitudes_m else 3
     curves = {f"climb curve {i}": Flight(f"climb curve {i}",
                                          ("climb curve 0", "climb curve 1") if i == 2 and not plan.climb_altitudes_m
-                                         else (), _curve(i), 0.09)
+                                         else (), _curve(i), 0.09, _curve_rows(i))
               for i in range(n_curves)}
     return {
         "trims": Flight("trims", (), _fly_trims, 0.005),
         **curves,
-        "maximum level speed": Flight("maximum level speed", (), _fly_vmax, 0.01),
-        "climb": Flight("climb", ("climb curve 0",), _fly_climb, 0.035),
-        "cruise": Flight("cruise", (), _fly_cruise, 0.4),
-        "loiter": Flight("loiter", ("cruise",) if _loiter_is_cruise(ac) else (), _fly_loiter, 0.26),
-        **({"cruise climb": Flight("cruise climb", (), _fly_cruise_climb, 0.3)}
+        "maximum level speed": Flight("maximum level speed", (), _fly_vmax, 0.01, _vmax_rows),
+        "climb": Flight("climb", ("climb curve 0",), _fly_climb, 0.035, _climb_rows, _segment("climb")),
+        "cruise": Flight("cruise", (), _fly_cruise, 0.4, _leg_rows("cruise"), _segment("cruise")),
+        "loiter": Flight("loiter", ("cruise",) if _loiter_is_cruise(ac) else (), _fly_loiter, 0.26,
+                         _leg_rows("loiter"), _segment("loiter")),
+        **({"cruise climb": Flight("cruise climb", (), _fly_cruise_climb, 0.3, _cruise_climb_rows,
+                                   _segment("cruise_climb"))}
            if ac.propulsion_kind.flies_cruise_climb else {}),
-        "glides": Flight("glides", (), _fly_glides, 0.02),
-        "stall": Flight("stall", (), _fly_stall, 0.002),
+        "glides": Flight("glides", (), _fly_glides, 0.02, _glides_rows, _glide_segment),
+        "stall": Flight("stall", (), _fly_stall, 0.002, _stall_rows, _segment("stall")),
     }
 
 
@@ -277,33 +361,20 @@ def _critical_weight(flights: Mapping[str, Flight], order: list[str], name: str)
     return flights[name].weight + max((_critical_weight(flights, order, n) for n in after), default=0.0)
 
 
-def comparisons_of(ac: Aircraft, prediction: BookPrediction, flown: Mapping[str, Any]) -> list[Comparison]:
-    """Every comparison row the flown flights give, in the report's order."""
+def comparisons_of(ac: Aircraft, prediction: BookPrediction, flown: Mapping[str, Any],
+                   plan: MissionPlan | None = None) -> list[Comparison]:
+    """Every comparison row the flown flights give, flight by flight in the job's order.
+
+    ``plan``: the plan they were flown to (default :class:`MissionPlan`'s, whose flights are the
+    same but for the number of climb curves)."""
+    flights = flights_for(ac, plan or MissionPlan())
+    unknown = [n for n in flown if n not in flights]
+    if unknown:
+        raise KeyError(f"no flight {', '.join(map(repr, unknown))} in the main job's plan "
+                       f"(flights: {', '.join(flights)})")
     book_ac = book_aircraft_from_spec(ac.spec)
-    out: list[Comparison] = []
-    if "stall" in flown:
-        out += cmp.compare_stall(ac, book_ac, flown["stall"])
-    curves = [flown[n] for n in flown if n.startswith("climb curve ")]
-    for curve in curves:
-        out += cmp.compare_climb_curve(ac, book_ac, curve, predict(book_ac, curve.altitude_m))
-    if len(curves) >= 2:
-        out += cmp.compare_ceilings(book_ac, ceilings_of(flown), [c for c in curves if c.status == "ok"],
-                                    prediction, cmp.elevator_drag_area(ac))
-    if "maximum level speed" in flown:
-        out += cmp.compare_level_speed(ac, book_ac, flown["maximum level speed"], prediction)
-    if "climb" in flown:
-        out += cmp.compare_climb_leg(book_ac, flown["climb"], cmp.elevator_drag_area(ac))
-    if "cruise" in flown:
-        out += cmp.compare_cruise(ac, book_ac, flown["cruise"], "cruise")
-    if "loiter" in flown and len(flown["loiter"].history):
-        out += cmp.compare_cruise(ac, book_ac, flown["loiter"], "loiter")
-    if "cruise climb" in flown:
-        out += cmp.compare_cruise_climb(ac, book_ac, flown["cruise climb"])
-    if "glides" in flown:
-        glides, one = flown["glides"]
-        out += cmp.compare_glide(ac, book_ac, one)
-        out += cmp.compare_best_glide(book_ac, glides)
-    return out
+    return [row for n, f in flights.items() if n in flown
+            for row in f.rows(ac, book_ac, prediction, flown[n], flown)]
 
 
 def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = None,
@@ -322,12 +393,9 @@ def run_mission(spec: AircraftSpec, out_dir: Path, plan: MissionPlan | None = No
     curves = [flown[n] for n in flown if n.startswith("climb curve ")]
     ceil = ceilings_of(flown)
     mark_above_ceiling(flown, ceil, plan.cruise_altitude_m)
-    _glides, one_glide = flown["glides"]
-    flights = {"climb": flown["climb"], "cruise": flown["cruise"], "loiter": flown["loiter"],
-               **({"cruise_climb": flown["cruise climb"]} if "cruise climb" in flown else {}),
-               "glide": one_glide, "stall": flown["stall"]}
+    segments = {seg: r for n, f in flights_for(ac, plan).items() for seg, r in f.segments(flown[n]).items()}
     return MissionResult(spec, ac.root, prediction, flown["trims"], tuple(curves), ceil,
-                         flown["maximum level speed"], flights, tuple(comparisons_of(ac, prediction, flown)),
+                         flown["maximum level speed"], segments, tuple(comparisons_of(ac, prediction, flown, plan)),
                          ac.aero, JSBSIM_VERSION)
 
 
