@@ -25,6 +25,12 @@ GAMMA_AIR = 1.4  # ratio of specific heats [-]
 T0 = 288.15  # sea-level temperature [K]
 P0 = 101325.0  # sea-level pressure [Pa]
 RHO0 = P0 / (R_AIR * T0)  # sea-level density [kg/m^3], 1.225
+#: The sea-level density [kg/m^3] and speed of sound [m/s] as the ISA's tables print them (ISO 2533,
+#: table of sea-level values). Computed from P0, T0 and R_AIR they are 1.2250000181 and
+#: 340.29398803; the propeller's design point and the autopilot's design speed are made with the
+#: printed values, so that their digits in the generated files do not move with the last bits.
+RHO0_TABLE = 1.225
+A0_TABLE = 340.294
 EARTH_RADIUS_GEOPOTENTIAL = 6356766.0  # radius used for geopotential altitude [m] (USSA 1976)
 LAPSE_TROPOSPHERE = -0.0065  # [K/m]
 TROPOPAUSE_M = 11000.0  # geopotential [m]

@@ -799,8 +799,8 @@ def _duration(s: float) -> str:
     if s < 90:
         return f"{s:.0f} s"
     if s < 5400:
-        return f"{s / 60:.0f} min"
-    return f"{s / 3600:.1f} h"
+        return f"{s / u.MINUTE:.0f} min"
+    return f"{s / u.HOUR:.1f} h"
 
 
 def _sweep_executor(args: argparse.Namespace):

@@ -17,9 +17,9 @@ from . import book
 from .atmosphere import RHO0, density
 from .propulsion import BookPropulsion, kind_of
 from .spec import AircraftSpec
-from .units import G0, HOUR
+from .units import FOOT, FOOT_PER_MINUTE, G0, HOUR
 
-SERVICE_CEILING_CLIMB_MPS = 100.0 * 0.3048 / 60.0  # 100 ft/min, the usual definition [m/s]
+SERVICE_CEILING_CLIMB_MPS = 100.0 * FOOT_PER_MINUTE  # 100 ft/min, the usual definition [m/s]
 CEILING_SEARCH_TOP_M = 20000.0  # the ISA modelled here ends at 20 km [m]
 
 
@@ -295,9 +295,9 @@ def format_prediction(p: BookPrediction) -> str:
     extra = {
         "range_m": lambda x: f"{x / 1000:.1f} km",
         "endurance_s": lambda x: f"{x / HOUR:.2f} h",
-        "max_rate_of_climb_mps": lambda x: f"{x / 0.3048 * 60:.0f} ft/min",
-        "absolute_ceiling_m": lambda x: f"{x / 0.3048:.0f} ft",
-        "service_ceiling_m": lambda x: f"{x / 0.3048:.0f} ft",
+        "max_rate_of_climb_mps": lambda x: f"{x / FOOT_PER_MINUTE:.0f} ft/min",
+        "absolute_ceiling_m": lambda x: f"{x / FOOT:.0f} ft",
+        "service_ceiling_m": lambda x: f"{x / FOOT:.0f} ft",
     }
     lines = [f"Book predictions for {p.aircraft} at {p.altitude_m:.0f} m "
              f"(W = {p.weight_n:.1f} N, rho = {p.density_kgm3:.4f} kg/m3)", ""]

@@ -31,6 +31,7 @@ WATT_HOUR = HOUR  # [J]
 KILOWATT_HOUR = 1000.0 * HOUR  # [J]
 DEGREE = math.pi / 180.0  # [rad]
 RANKINE = 5.0 / 9.0  # temperature interval [K]
+ZERO_CELSIUS = 273.15  # 0 degC on the kelvin scale, the offset of a Celsius temperature [K]
 PSF = POUND_FORCE / FOOT**2  # pound-force per square foot [Pa]
 INCH_OF_MERCURY = 3386.389  # conventional inHg at 0 degC [Pa] (NIST SP 811)
 SLUG_PER_CUBIC_FOOT = SLUG / FOOT**3  # [kg/m^3]

@@ -4,7 +4,7 @@ tests/integration/test_atmosphere_jsbsim.py)."""
 import numpy as np
 import pytest
 
-from uavflight.atmosphere import RHO0, density, equivalent_airspeed
+from uavflight.atmosphere import A0_TABLE, RHO0, RHO0_TABLE, density, equivalent_airspeed, isa
 
 
 def test_equivalent_airspeed_scales_with_the_root_of_the_density_ratio():
@@ -16,3 +16,11 @@ def test_equivalent_airspeed_scales_with_the_root_of_the_density_ratio():
     arr = equivalent_airspeed(np.array([10.0, 20.0]), np.array([RHO0, RHO0 / 4]))
     assert np.allclose(arr, [10.0, 10.0], rtol=1e-15)
     assert isinstance(equivalent_airspeed(10.0, 1.0), float)
+
+
+def test_printed_sea_level_values_are_the_isa_to_their_digits():
+    # ISO 2533 prints rho0 = 1.225 kg/m^3 and a0 = 340.294 m/s; computed from P0, T0 and R they
+    # agree to the last printed digit (half a unit of it: 4e-4 and 1.5e-6 relative)
+    sl = isa(0.0)
+    assert float(sl.density_kgm3) == pytest.approx(RHO0_TABLE, rel=0.0005 / 1.225)
+    assert float(sl.speed_of_sound_mps) == pytest.approx(A0_TABLE, rel=0.0005 / 340.294)

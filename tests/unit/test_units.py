@@ -53,3 +53,10 @@ def test_sfc_hand_values():
     # 1 lb/(hp h) = 0.45359237 kg / 0.74569987 kWh = 0.608277 kg/kWh (a standard table value)
     c = u.sfc_per_m_from_lb_per_hp_h(1.0)
     assert u.sfc_kg_per_kwh_from_per_m(c) == pytest.approx(0.608277, rel=1e-6)
+
+
+def test_celsius_offset_round_trips():
+    # 0 degC is 273.15 K by definition (SI brochure, 9th ed., 2.3.1); a Celsius degree is a kelvin
+    assert u.ZERO_CELSIUS == 273.15
+    for t_c in (-56.5, 0.0, 15.0, 40.0):
+        assert (t_c + u.ZERO_CELSIUS) - u.ZERO_CELSIUS == pytest.approx(t_c, abs=1e-12)

@@ -7,7 +7,7 @@ import math
 
 from .. import units as u
 from ..aero import AeroModel
-from ..atmosphere import EARTH_RADIUS_GEOPOTENTIAL, LAPSE_TROPOSPHERE, R_AIR, T0, TROPOPAUSE_M
+from ..atmosphere import EARTH_RADIUS_GEOPOTENTIAL, LAPSE_TROPOSPHERE, R_AIR, RHO0_TABLE, T0, TROPOPAUSE_M
 from ..autopilot import (
     PITCH_AIRSPEED,
     PITCH_ALTITUDE,
@@ -32,7 +32,7 @@ from ..spec import AircraftSpec
 ISA_T0_K = T0
 ISA_LAPSE_K_PER_M = -LAPSE_TROPOSPHERE
 ISA_DENSITY_EXPONENT = u.G0 / (R_AIR * ISA_LAPSE_K_PER_M) - 1.0
-RHO_SEA_LEVEL = 1.225  # ISA [kg/m^3]
+RHO_SEA_LEVEL = RHO0_TABLE  # ISA [kg/m^3]
 #: The isothermal layer above the tropopause (ISO 2533, 11 to 20 km geopotential): its temperature
 #: [K], the density ratio at its base [-] and its density scale height R T / g0 [m]
 ISA_TROPOPAUSE_K = T0 + LAPSE_TROPOSPHERE * TROPOPAUSE_M

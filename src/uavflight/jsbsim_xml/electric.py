@@ -184,7 +184,7 @@ def _system_xml(model: ElectricPropulsion) -> str:
     </fcs_function>
     <fcs_function name="systems/battery/charge-used-ah">
       <function><quotient><property>{ENERGY_USED_J}</property>
-        <value>{g(b.voltage_v * 3600.0)}</value></quotient></function>
+        <value>{g(b.voltage_v * HOUR)}</value></quotient></function>
     </fcs_function>
   </channel>
 {throttle_channel((BATTERY_AVAILABLE, SOFT_START), _soft_start(soft_start_rpm))}

@@ -538,7 +538,8 @@ class Electric(PropellerDrivenKind):
         eta_path, v_af, inclination = thrust_inclination_terms(f, eta, w, rho, s, cl, v)
         e_af = book.endurance_electric(used, eta_m, eta_path, p_r, pl)
         note = (f"as flown eta = {eta:.4f}, P_R = D V = {p_r:.2f} W (book polar {p_r_spec:.2f} W), "
-                f"motor efficiency {eta_m:.3f}; energy drawn {used / 3600:.2f} Wh of {energy / 3600:.2f} Wh usable"
+                f"motor efficiency {eta_m:.3f}; energy drawn {used / WATT_HOUR:.2f} Wh of "
+                f"{energy / WATT_HOUR:.2f} Wh usable"
                 + (f", {pl:g} W of it to the avionics and payload ({pl * f.endurance_s / used:.1%} of the energy "
                    "drawn; E = energy / (P_R / (eta_m eta) + P_pl))" if pl > 0 else "")
                 + f"{inclination}")

@@ -51,6 +51,7 @@ from ..units import (
     FOOT,
     G0,
     HORSEPOWER,
+    HOUR,
     INCH,
     KILOGRAM_PER_KILOWATT_HOUR,
     KILOWATT_HOUR,
@@ -196,7 +197,7 @@ def _piston_terms(engine: PistonEngineModel, altitude_m: float, rpm: ArrayLike, 
     m_fuel = m_air * engine.fuel_air_ratio
     isfc_lb_hph = engine.indicated_sfc_kg_per_j / POUND_PER_HORSEPOWER_HOUR
     # FGPiston's mixture efficiency is 1 on its plateau, where the automatic mixture holds F/A
-    indicated_hp = m_fuel * FGPISTON_LB_PER_KG * 3600 / isfc_lb_hph
+    indicated_hp = m_fuel * FGPISTON_LB_PER_KG * HOUR / isfc_lb_hph
     per_pa_hp = engine.displacement_m3 * n / (4 * FGPISTON_HP_CONSTANT)  # four-stroke
     pumping_hp = (map_pa - p_amb) * engine.volumetric_efficiency * per_pa_hp
     return indicated_hp * HORSEPOWER, pumping_hp * HORSEPOWER, -friction_power_w(engine, n)

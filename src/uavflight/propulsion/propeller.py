@@ -58,7 +58,7 @@ from numpy.typing import ArrayLike
 from scipy.optimize import brentq, least_squares
 
 from .. import book
-from ..atmosphere import isa
+from ..atmosphere import A0_TABLE, RHO0_TABLE, isa
 from ..errors import GenerationError
 from .protocol import ADVANCE_CMD
 
@@ -67,8 +67,8 @@ if TYPE_CHECKING:
     from ..spec import AircraftSpec
     from ..spec.propeller import Propeller, PropellerDrivenSection
 
-RHO_SEA_LEVEL = 1.225  # ISA sea-level density used for the design point [kg/m^3]
-SPEED_OF_SOUND_SEA_LEVEL = 340.294  # ISA sea-level speed of sound [m/s]
+RHO_SEA_LEVEL = RHO0_TABLE  # ISA sea-level density used for the design point [kg/m^3]
+SPEED_OF_SOUND_SEA_LEVEL = A0_TABLE  # ISA sea-level speed of sound [m/s]
 
 # --- propeller section and planform (generic fixed-pitch propeller) -------------------------
 SECTION_LIFT_SLOPE = 5.7  # [1/rad] 2-D slope of a Clark-Y-like section at propeller Reynolds numbers

@@ -26,6 +26,7 @@ from typing import Any, Protocol
 
 from ..errors import SpecError
 from ..fields import Checker, fmt
+from ..units import G0
 from ..yamlfile import read_yaml
 from . import electric, piston, turbojet
 
@@ -154,7 +155,7 @@ class AircraftSpec:
     @property
     def gross_weight_n(self) -> float:
         """Take-off weight m*g0 [N]."""
-        return self.mass.gross_kg * 9.80665
+        return self.mass.gross_kg * G0
 
 
 # ------------------------------------------------------------------------------------

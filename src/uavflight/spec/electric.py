@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from ..fields import Checker, fmt
+from ..units import WATT_HOUR
 from .propeller import (
     PROPELLER_DRIVEN_OPTIONAL,
     PROPELLER_DRIVEN_REQUIRED,
@@ -40,7 +41,7 @@ class Battery:
     @property
     def usable_energy_j(self) -> float:
         """Energy that may be drawn [J]."""
-        return self.energy_wh * self.usable_fraction * 3600.0
+        return self.energy_wh * self.usable_fraction * WATT_HOUR
 
 
 #: The chemistries a catalogue battery may name, with the nominal cell voltage each implies when
@@ -105,7 +106,7 @@ class CatalogueBattery:
     @property
     def usable_energy_j(self) -> float:
         """The book's ideal energy: nominal voltage x capacity, all of it [J]."""
-        return self.energy_wh * 3600.0
+        return self.energy_wh * WATT_HOUR
 
     @property
     def max_current_a(self) -> float:

@@ -21,12 +21,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..report import atomic_write_text
+from ..units import HOUR, KILOMETRE
 from .figures import FIGURES
 from .run import SweepTable
 
 DPI = 110
 #: figures drawn in these units (the report's), from the package's SI: factor and unit
-_DISPLAY = {"m": (1e-3, "km"), "s": (1.0 / 3600.0, "h")}
+_DISPLAY = {"m": (1.0 / KILOMETRE, "km"), "s": (1.0 / HOUR, "h")}
 
 
 def _display(figure: str) -> tuple[float, str]:

@@ -112,7 +112,7 @@ def flight_condition(figure: PublishedFigure, data: ValidationData) -> FlightCon
     if isa_flag:
         parts.append("ISA")
     elif "temperature_offset_k" in c:
-        parts.append(f"ISA {offset:+.0f} K (OAT {t - 273.15:.1f} degC)")
+        parts.append(f"ISA {offset:+.0f} K (OAT {t - u.ZERO_CELSIUS:.1f} degC)")
     else:
         parts.append("not ISA, temperature not published: flown in ISA")
     eas = tas = None
