@@ -7,6 +7,7 @@ Exit status: 0 every check passed, 1 a check failed, 2 bad input or a run that c
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import logging
 import os
@@ -18,7 +19,7 @@ from pathlib import Path
 from . import __version__
 from . import units as u
 from .errors import UavflightError
-from .outputs import output_set
+from .outputs import atomic_write_bytes, atomic_write_text, output_set
 from .parallel import terminate_as_interrupt
 from .progress import JobPlan, TerminalProgress
 
@@ -176,12 +177,11 @@ def _write_polar_plot(ident, target: Path) -> None:
 
     p = ident.polar
     fig = identified_polar(ident.trims, p.cd0, p.k_induced, p.best_cd0, p.best_k_induced)
-    part = target.with_name(f".{target.stem}.part{target.suffix}")
+    buf = io.BytesIO()
+    fig.savefig(buf, format=target.suffix.lstrip(".").lower())
     try:
-        fig.savefig(part)
-        part.replace(target)
+        atomic_write_bytes(target, buf.getvalue())
     except OSError as exc:
-        part.unlink(missing_ok=True)
         raise UavflightError(f"--polar-plot {target}: cannot write the figure: {exc.strerror}") from None
 
 
@@ -202,12 +202,9 @@ def cmd_identify(args: argparse.Namespace) -> int:
         _write_polar_plot(ident, plot_to)
     if args.output:
         target = Path(args.output)
-        part = target.with_name(f".{target.name}.part")
         try:
-            part.write_text(ident.spec_yaml, encoding="utf-8")
-            part.replace(target)  # all or nothing
+            atomic_write_text(target, ident.spec_yaml)  # all or nothing
         except OSError as exc:
-            part.unlink(missing_ok=True)
             raise UavflightError(f"-o {target}: cannot write the spec: {exc.strerror}") from None
     doc = ident.to_json()
     if args.json:
@@ -698,7 +695,7 @@ def cmd_test(args: argparse.Namespace) -> int:
     import time
 
     from .flighttest import collect_scripts, format_outcome, junit_xml, load_script, run_scripts
-    from .outputs import atomic_write_text, check_writable_dir, check_writable_file
+    from .outputs import check_writable_dir, check_writable_file
     from .report import write_script_results
 
     if args.jobs is not None and args.jobs < 1:

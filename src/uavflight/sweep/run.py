@@ -9,7 +9,6 @@ its identity (a hash of its inputs, its whole spec and how it is flown and judge
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import os
@@ -23,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import SpecError
+from ..outputs import atomic_write_text
 from ..spec import parse_spec
 from . import formula
 from .figures import FIGURES, figure_values, flights_needed
@@ -361,16 +361,7 @@ def _default_workers() -> int:
 
 def _rewrite(path: Path, records: Sequence[DesignRecord]) -> None:
     """``designs.jsonl`` with exactly these records, replaced in one rename."""
-    fd, tmp = tempfile.mkstemp(prefix=".designs-", suffix=".jsonl", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            for r in records:
-                f.write(json.dumps(r.to_json()) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    atomic_write_text(path, "".join(json.dumps(r.to_json()) + "\n" for r in records))
 
 
 __all__ = ["STATUSES", "DesignRecord", "DesignTask", "SweepTable", "designs", "fly_design", "read_records",
