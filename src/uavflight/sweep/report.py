@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..report import atomic_write_text
+from ..outputs import atomic_write_text
 from ..units import HOUR, KILOMETRE
 from .figures import FIGURES
 from .run import SweepTable
