@@ -6,18 +6,22 @@ stage (a package's modules) and from any earlier one, at module level or inside 
 """
 
 import ast
+import itertools
+import re
 from pathlib import Path
 
 import pytest
 
-SRC = Path(__file__).resolve().parents[2] / "src" / "uavflight"
+ROOT = Path(__file__).resolve().parents[2]
+SRC = ROOT / "src" / "uavflight"
 
-#: stage -> the modules (dotted, under uavflight) or packages (ending in '.') in it
+#: stage -> the modules (dotted, under uavflight) or packages (ending in '.', the package and all
+#: its modules) in it; the README's stage table says the same (test_readme_stage_table_is_stages)
 STAGES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("foundations", ("units", "errors", "fields", "yamlfile", "outputs", "parallel")),
-    ("spec", ("spec", "spec.")),
+    ("spec", ("spec.",)),
     ("book", ("atmosphere", "book")),
-    ("models", ("geometry", "aero", "propulsion", "propulsion.", "predict")),
+    ("models", ("geometry", "aero", "propulsion.", "predict")),
     ("JSBSim files", ("jsbsim_xml.", "autopilot", "generate")),
     ("aircraft", ("model",)),
     ("boundary", ("properties", "fdm")),
@@ -29,9 +33,9 @@ STAGES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("comparison", ("compare", "table")),
     ("flight tests", ("flighttest.",)),
     ("main job", ("mission",)),
-    ("validation", ("validate", "validate.")),
+    ("validation", ("validate.",)),
     ("reports", ("plots", "report")),
-    ("sweeps", ("sweep", "sweep.")),
+    ("sweeps", ("sweep.",)),
     ("command line", ("pytest_plugin", "progress", "cli", "__main__")),
 )
 
@@ -105,6 +109,37 @@ def test_a_module_imports_only_its_own_and_earlier_stages(module):
     later = [(line, name, STAGES[_stage_of(name)][0]) for line, name in _imports(module)
              if _stage_of(name) is not None and _stage_of(name) > own]
     assert later == [], f"{module} ({STAGES[own][0]}) imports later stages: {later}"
+
+
+def _readme_stages() -> list[tuple[str, frozenset[str]]]:
+    """The README's stage table, each row's stage and its modules spelt as in :data:`STAGES`
+    (``x.py`` is ``x``, a package ``x/`` is ``x.``; a directory that is no package, as package
+    data, is not a module)."""
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
+    start = lines.index("| stage | module | what |") + 2  # past the header and its rule
+    rows = []
+    for line in itertools.takewhile(lambda s: s.startswith("|"), lines[start:]):
+        stage, modules, _ = (cell.strip() for cell in line.strip("|").split("|", 2))
+        names = set()
+        for entry in re.findall(r"`([^`]+)`", modules):
+            if entry.endswith(".py"):
+                names.add(entry.removesuffix(".py").replace("/", "."))
+            elif (SRC / entry / "__init__.py").exists():
+                names.add(entry.rstrip("/").replace("/", ".") + ".")
+        rows.append((stage, frozenset(names)))
+    return rows
+
+
+def test_readme_stage_table_is_stages():
+    """The README's table states the order this file enforces: the same stages in the same order,
+    each with the same modules."""
+    def shown(row):
+        return "no row" if row is None else f"{row[0]}: {', '.join(sorted(row[1]))}"
+
+    stages = [(stage, frozenset(members)) for stage, members in STAGES]
+    differ = [f"row {i + 1}: README {shown(r)} | STAGES {shown(s)}"
+              for i, (r, s) in enumerate(itertools.zip_longest(_readme_stages(), stages)) if r != s]
+    assert differ == [], "the README's stage table and STAGES disagree:\n" + "\n".join(differ)
 
 
 def test_reports_and_comparison_import_no_simulator():
