@@ -1,4 +1,5 @@
-"""The test suite's shared helpers (``procfs``, ``thrust_stand``) are importable from every test directory."""
+"""The test suite's shared helpers (``bundled_aircraft``, ``procfs``, ``thrust_stand``) are importable
+from every test directory."""
 
 import sys
 from pathlib import Path

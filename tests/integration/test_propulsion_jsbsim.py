@@ -15,18 +15,13 @@ import jsbsim
 import numpy as np
 import pytest
 
+from bundled_aircraft import spec_of
 from thrust_stand import held_stand, write_stand
 from uavflight import propulsion as pm
 from uavflight.propulsion.piston import _piston_terms
-from uavflight.spec import load_spec
 from uavflight.units import FOOT, HORSEPOWER, KILOWATT_HOUR, POUND_FORCE, POUND_MASS
 
 DT = 1.0 / 120.0
-AIRCRAFT_DIR = Path(__file__).parents[2] / "aircraft"
-
-
-def spec_of(name: str):
-    return load_spec(AIRCRAFT_DIR / f"{name}.yaml")
 
 
 def write_tunnel(spec, root: Path) -> None:

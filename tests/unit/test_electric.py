@@ -3,19 +3,13 @@ JSBSim's units as the flight sets them."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
+from bundled_aircraft import AIRCRAFT_DIR, spec_of
 from uavflight import propulsion as pm
 from uavflight.propulsion.electric import ELECTRIC
 from uavflight.results import TimeHistory
-from uavflight.spec import load_spec
-
-
-def spec_of(name: str):
-    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
 
 
 def test_electric_has_no_lapse_and_a_battery():
@@ -135,7 +129,7 @@ def test_payload_power_is_read_checked_and_reaches_the_book_and_the_files():
     from uavflight.jsbsim_xml.electric import _catalogue_system_xml, _system_xml
     from uavflight.spec import parse_spec
 
-    raw = yaml.safe_load((Path(__file__).parents[2] / "aircraft" / "electric.yaml").read_text())
+    raw = yaml.safe_load((AIRCRAFT_DIR / "electric.yaml").read_text())
     assert parse_spec(raw, "e.yaml").propulsion.payload_power_w == 0.0
     raw["propulsion"]["payload_power_w"] = 25
     spec = parse_spec(raw, "e.yaml")

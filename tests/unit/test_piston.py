@@ -5,24 +5,17 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from bundled_aircraft import AIRCRAFT, spec_of
 from uavflight import book
 from uavflight import propulsion as pm
 from uavflight.atmosphere import RHO0, isa
 from uavflight.propulsion.piston import PISTON, _piston_terms
 from uavflight.results import TimeHistory
-from uavflight.spec import load_spec
 from uavflight.units import G0, KILOGRAM_PER_KILOWATT_HOUR, POUND_MASS, sfc_per_m_from_kg_per_kwh
-
-AIRCRAFT = sorted(p.stem for p in (Path(__file__).parents[2] / "aircraft").glob("*.yaml"))
-
-
-def spec_of(name: str):
-    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
 
 
 @pytest.mark.parametrize("name", [n for n in AIRCRAFT if spec_of(n).propulsion.type == "piston"])

@@ -4,22 +4,17 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from bundled_aircraft import AIRCRAFT_DIR, spec_of
 from uavflight import propulsion as pm
 from uavflight.errors import GenerationError
-from uavflight.spec import load_spec
 
 #: the bundled aircraft a propeller drives (a jet has none)
-AIRCRAFT = sorted(p.stem for p in (Path(__file__).parents[2] / "aircraft").glob("*.yaml")
+AIRCRAFT = sorted(p.stem for p in AIRCRAFT_DIR.glob("*.yaml")
                   if not any(f"type: {jet}" in p.read_text() for jet in ("turbojet", "turbofan")))
-
-
-def spec_of(name: str):
-    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
 
 
 @pytest.mark.parametrize("name", AIRCRAFT)
@@ -120,7 +115,7 @@ def test_design_for_is_checked():
     from uavflight.errors import SpecError
     from uavflight.spec import parse_spec
 
-    raw = yaml.safe_load((Path(__file__).parents[2] / "aircraft" / "sentinel.yaml").read_text())
+    raw = yaml.safe_load((AIRCRAFT_DIR / "sentinel.yaml").read_text())
     raw["propulsion"]["propeller"]["design_for"] = "takeoff"
     with pytest.raises(SpecError) as info:
         parse_spec(raw, "s.yaml")

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from bundled_aircraft import AIRCRAFT, spec_of
 from uavflight import compare
 from uavflight import propulsion as pm
 from uavflight.aero import build_aero_model
@@ -19,14 +20,6 @@ from uavflight.model import Aircraft
 from uavflight.predict import book_aircraft_from_spec
 from uavflight.propulsion.protocol import PropulsionKind
 from uavflight.results import FlightResult, TimeHistory
-from uavflight.spec import load_spec
-
-ROOT = Path(__file__).parents[2]
-AIRCRAFT = sorted(p.stem for p in (ROOT / "aircraft").glob("*.yaml"))
-
-
-def spec_of(name: str):
-    return load_spec(ROOT / "aircraft" / f"{name}.yaml")
 
 
 def aircraft_of(name: str) -> Aircraft:

@@ -4,19 +4,14 @@ kind's flying hooks name existing in the files its writer makes."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import pytest
 
+from bundled_aircraft import spec_of
 from uavflight import propulsion as pm
 from uavflight.jsbsim_xml.electric import BATTERY_PROPERTIES
 from uavflight.jsbsim_xml.piston import FUEL_PROPERTIES
 from uavflight.jsbsim_xml.propulsion import propulsion_xml
-from uavflight.spec import load_spec
-
-
-def spec_of(name: str):
-    return load_spec(Path(__file__).parents[2] / "aircraft" / f"{name}.yaml")
 
 
 def _parse(text: str) -> ET.Element:
