@@ -12,7 +12,6 @@ the same tests, because both take their stages from the maneuver's builder in
 from pathlib import Path
 
 import pytest
-from uavflight.propulsion.parts import ADVANCE_CMD
 
 from uavflight import maneuvers as m
 from uavflight import properties as p
@@ -21,6 +20,7 @@ from uavflight.flighttest.language import DT_S
 from uavflight.flighttest.plan import plan_flight
 from uavflight.model import Aircraft
 from uavflight.plan import SEGMENT_PROP, STALL_FLOOR_FT, Stage
+from uavflight.propulsion.parts import ADVANCE_CMD
 from uavflight.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
