@@ -10,7 +10,16 @@ any model directory of the same layout. Its files are read, never edited: uavfli
   ``<system file=...>`` elements added;
 * every engine, thruster and system file it names, copied from where JSBSim would find them
   (the model's directory, then the root's ``engine/`` and ``systems/``: ``FGFCS::FindFullPathName``
-  in src/models/FGFCS.cpp looks in the aircraft's ``Systems/`` before the systems path);
+  in src/models/FGFCS.cpp looks in the aircraft's ``Systems/`` before the systems path), and any
+  other file its sections name (``<aerodynamics file=...>``, relative to the model's directory);
+  nothing else of the model's directory is copied.
+
+The names a model's files give are names, not paths (:func:`file_name`): an engine, thruster or
+system name with a directory separator or ``..`` is refused naming the element, a section's file
+may name a subdirectory of the model's but never leave it, and a file found through a symbolic
+link is used only when the link stays inside the directory it was looked up in. The model's
+numbers are numbers (:func:`number`): a value that is not one is refused naming the file and the
+element. Its files may be in any encoding their XML declaration names; the wrapper's copy is UTF-8.
 * ``Systems/uavflight-autopilot.xml``, the generated autopilot (:mod:`uavflight.jsbsim_xml.autopilot`)
   with gains from the model's own linearisation, and ``Systems/uavflight-interface.xml``, which
   sums the autopilot into the controls and gives the piston kind's power-system properties
@@ -105,6 +114,57 @@ _WHY_NOT = {
 
 class ForeignModelError(UavflightError):
     """A JSBSim model uavflight cannot find, read or fly (exit status 2)."""
+
+
+#: The largest model file read [bytes]: the stock set's largest aircraft file is about 400 kB
+#: (aerodynamic tables); 16 MiB leaves room and keeps a parse under a second.
+MAX_XML_BYTES = 16 << 20
+#: The mark the wrapper's directory carries: a directory without it is never replaced.
+WRAPPER_MARK = ".uavflight-wrapper"
+_BAD_NAME_CHARS = re.compile(r"[/\\\x00-\x1f\x7f]")
+
+
+def file_name(value: str, where: str) -> str:
+    """A file name from a model's file (``<engine file="...">``) as JSBSim looks it up: the name with
+    ``.xml`` added unless it ends so (``CheckPathName`` in src/models/FGModel.cpp). Refused
+    (naming ``where``, the file and element) when it is empty, ``.`` or ``..``, or holds a directory
+    separator or a control character: a name, not a path, so that no model can name a file outside
+    the directories JSBSim would search."""
+    if not value.strip() or value in (".", "..") or _BAD_NAME_CHARS.search(value) or value.startswith(".."):
+        raise ForeignModelError(f"{where}: file name {value!r} is not a plain file name (no '/', '\\', '..' or "
+                                "control characters): uavflight reads only files in the directories JSBSim "
+                                "searches")
+    return value if value.endswith(".xml") else f"{value}.xml"
+
+
+def relative_file(value: str, where: str) -> Path:
+    """A section's ``file=`` (``<aerodynamics file="Systems/aero">``): a path of plain names inside the
+    model's directory, ``.xml`` added as JSBSim adds it; refused (naming ``where``) otherwise."""
+    if value.startswith("/") or "\\" in value:
+        raise ForeignModelError(f"{where}: file {value!r} is not a path inside the model's directory")
+    parts = value.split("/")
+    for part in parts[:-1]:
+        if not part or part in (".", "..") or _BAD_NAME_CHARS.search(part):
+            raise ForeignModelError(f"{where}: file {value!r} is not a path inside the model's directory "
+                                    "(no '..', no empty parts)")
+    return Path(*parts[:-1], file_name(parts[-1], where))
+
+
+def number(text: str | None, where: str, default: float | None = None) -> float:
+    """The first number of an element's text (``<maxrpm> 2700 </maxrpm>``), or ``default`` when the
+    text is absent or blank; refused naming ``where`` when it is not a finite number."""
+    words = (text or "").split()
+    if not words:
+        if default is not None:
+            return default
+        raise ForeignModelError(f"{where}: no value")
+    try:
+        x = float(words[0])
+    except ValueError:
+        raise ForeignModelError(f"{where}: {words[0][:40]!r} is not a number") from None
+    if not math.isfinite(x):
+        raise ForeignModelError(f"{where}: {words[0][:40]!r} is not a finite number")
+    return x
 
 
 @dataclass(frozen=True)
@@ -212,11 +272,54 @@ def resolve(model: str, root: str | Path | None = None) -> tuple[Path, Path]:
     return xml.resolve(), jroot.resolve()
 
 
-def _parse(path: Path) -> ET.Element:
+def _read_bytes(path: Path) -> bytes:
+    """The file's bytes, refused unless it is a regular file of at most :data:`MAX_XML_BYTES`
+    (a FIFO or a device is never opened for reading)."""
+    import os
+    import stat
+
     try:
-        return ET.parse(path).getroot()
-    except (ET.ParseError, OSError) as exc:
-        raise ForeignModelError(f"{path}: cannot read it as JSBSim XML ({exc})") from None
+        st = os.stat(path)
+        if not stat.S_ISREG(st.st_mode):
+            raise ForeignModelError(f"{path}: not a regular file; a JSBSim model's files are XML files")
+        if st.st_size > MAX_XML_BYTES:
+            raise ForeignModelError(f"{path}: {st.st_size:,} bytes; a model file may have at most {MAX_XML_BYTES:,}")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as fh:
+            return fh.read(MAX_XML_BYTES + 1)[:MAX_XML_BYTES + 1]
+    except OSError as exc:
+        raise ForeignModelError(f"{path}: cannot be read: {exc.strerror or exc}") from None
+
+
+def _parse(path: Path) -> ET.Element:
+    data = _read_bytes(path)
+    try:
+        return ET.fromstring(data)
+    except (ET.ParseError, ValueError, LookupError) as exc:  # LookupError: an encoding Python lacks
+        raise ForeignModelError(f"{path}: cannot read it as JSBSim XML ({' '.join(str(exc).split())})") from None
+
+
+_DECLARATION = re.compile(rb"^(\xef\xbb\xbf)?<\?xml[^>]*?encoding\s*=\s*[\"']([A-Za-z0-9._-]+)[\"'][^>]*\?>")
+
+
+def xml_text(path: Path) -> str:
+    """The file's text, decoded as its XML declaration says (UTF-8 without one), with the
+    declaration made to say UTF-8: the text the wrapper's copy is written from (as UTF-8)."""
+    data = _read_bytes(path)
+    m = _DECLARATION.match(data)
+    encoding = m.group(2).decode("ascii") if m else "utf-8"
+    try:
+        text = data.decode(encoding)
+    except LookupError:
+        raise ForeignModelError(f"{path}: its XML declaration names the encoding {encoding!r}, which is not one "
+                                "Python knows") from None
+    except UnicodeDecodeError as exc:
+        raise ForeignModelError(f"{path}: not {encoding} text as its XML declaration says (byte "
+                                f"0x{data[exc.start]:02x} at offset {exc.start})") from None
+    text = text.removeprefix("\ufeff")
+    if m:
+        text = re.sub(r"^(<\?xml[^>]*?encoding\s*=\s*)[\"'][A-Za-z0-9._-]+[\"']", r'\1"UTF-8"', text, count=1)
+    return text
 
 
 def _value(el: ET.Element | None, table: dict[str, float], default_unit: str, what: str,
@@ -228,21 +331,77 @@ def _value(el: ET.Element | None, table: dict[str, float], default_unit: str, wh
     unit = el.get("unit", default_unit).upper()
     if unit not in table:
         raise ForeignModelError(f"{what}: unit {unit!r} not one of {', '.join(table)}")
-    return float(el.text.split()[0]) * table[unit]
+    return number(el.text, what) * table[unit]
 
 
-def _find_file(names: list[Path], what: str) -> Path:
-    for n in names:
-        if n.is_file():
-            return n
-    raise ForeignModelError(f"{what}: not found (looked at {', '.join(str(n) for n in names)})")
+def _find_file(names: list[tuple[Path, Path]], what: str) -> Path:
+    """The first of ``names`` (a candidate, the directory it must stay in) that is a file; one
+    reached through a symbolic link that leaves its directory is refused, not followed."""
+    import os
+    import stat
+
+    for n, inside in names:
+        try:
+            mode = os.stat(n).st_mode
+        except (OSError, ValueError):  # absent, a loop of links, a name too long
+            continue
+        if not stat.S_ISREG(mode):
+            if stat.S_ISDIR(mode):
+                continue
+            raise ForeignModelError(f"{what}: {n} is not a regular file; a JSBSim model's files are XML files")
+        try:
+            real, base = n.resolve(strict=True), inside.resolve(strict=True)
+        except (OSError, RuntimeError) as exc:
+            raise ForeignModelError(f"{what}: {n} cannot be followed ({exc})") from None
+        if not real.is_relative_to(base):
+            raise ForeignModelError(f"{what}: {n} is a link to {real}, outside {base}; uavflight reads a model's "
+                                    "files only inside the directories JSBSim searches")
+        return n
+    raise ForeignModelError(f"{what}: not found (looked at {', '.join(str(n) for n, _ in names)})")
 
 
-def engine_files(xml: Path, root: Path, file: str) -> Path:
+def engine_files(xml: Path, root: Path, file: str, where: str | None = None) -> Path:
     """Where JSBSim finds an engine or thruster file: the model's ``Engines/``, the root's ``engine/``."""
     model_dir = xml.parent
-    return _find_file([model_dir / "Engines" / f"{file}.xml", model_dir / "engine" / f"{file}.xml",
-                       root / "engine" / f"{file}.xml"], f"engine file {file!r}")
+    what = where or f"engine file {file!r}"
+    name = file_name(file, f"{xml}: {what}")
+    return _find_file([(model_dir / "Engines" / name, model_dir), (model_dir / "engine" / name, model_dir),
+                       (root / "engine" / name, root / "engine")], what)
+
+
+#: The sections whose ``file=`` JSBSim reads as a systems file (``FGFCS::FindFullPathName``: the
+#: model's ``Systems/``, then the root's ``systems/``); any other section's is relative to the model
+SYSTEM_SECTIONS = ("system", "autopilot", "flight_control")
+
+
+def system_file(xml: Path, root: Path, file: str, tag: str = "system") -> tuple[Path, Path]:
+    """(where it is, where the wrapper's copy goes, relative to its directory) of a systems file:
+    the model's directory, its ``Systems/``, then the root's ``systems/`` (``FGFCS::FindFullPathName``,
+    src/models/FGFCS.cpp, after ``FGModel::FindFullPathName``'s aircraft directory)."""
+    where = f"{xml}: <{tag} file={file!r}>"
+    name = file_name(file, where)
+    model_dir = xml.parent
+    candidates = [(model_dir / name, model_dir), (model_dir / "Systems" / name, model_dir),
+                  (model_dir / "systems" / name, model_dir), (root / "systems" / name, root / "systems")]
+    src = _find_file(candidates, where)
+    return src, (src.relative_to(model_dir) if src.parent != root / "systems" else Path("Systems") / name)
+
+
+def section_files(xml: Path, root: Path, doc: ET.Element) -> list[tuple[Path, Path]]:
+    """(source, the wrapper's relative copy) of every file the aircraft file's sections name
+    (its engines and thrusters aside: :func:`engine_files`), found as JSBSim finds them."""
+    out = []
+    for el in doc:
+        f = el.get("file")
+        if f is None or el.tag in ("metrics", "mass_balance", "propulsion"):
+            continue
+        if el.tag in SYSTEM_SECTIONS:
+            out.append(system_file(xml, root, f, el.tag))
+        else:
+            where = f"{xml}: <{el.tag} file={f!r}>"
+            rel = relative_file(f, where)
+            out.append((_find_file([(xml.parent / rel, xml.parent)], where), rel))
+    return out
 
 
 def _engine(xml: Path, root: Path, el: ET.Element) -> ForeignEngine:
@@ -251,17 +410,20 @@ def _engine(xml: Path, root: Path, el: ET.Element) -> ForeignEngine:
     if efile is None or thr is None or thr.get("file") is None:
         raise ForeignModelError(f"{xml}: an <engine> without a file or a <thruster file=...>: "
                                 "uavflight reads engines from their own files only")
-    e_root = _parse(engine_files(xml, root, efile))
-    t_root = _parse(engine_files(xml, root, thr.get("file", "")))
-    power = _value(e_root.find("maxhp"), _POWER, "HP", f"engine {efile!r} maxhp", default=0.0)
-    rpm = float((e_root.findtext("maxrpm") or "0").split()[0] or 0)
-    diameter = _value(t_root.find("diameter"), _LENGTH, "IN", f"thruster {thr.get('file')!r} diameter",
-                      default=0.0)
-    gear = float((t_root.findtext("gearratio") or "1").split()[0])
-    rpm_range = tuple(float((t_root.findtext(k) or "0").split()[0] or 0) for k in ("minrpm", "maxrpm"))
+    tfile = thr.get("file", "")
+    e_path = engine_files(xml, root, efile, f"{xml}: <engine file={efile!r}>")
+    t_path = engine_files(xml, root, tfile, f"{xml}: <thruster file={tfile!r}>")
+    e_root, t_root = _parse(e_path), _parse(t_path)
+    power = _value(e_root.find("maxhp"), _POWER, "HP", f"{e_path}: <maxhp>", default=0.0)
+    rpm = number(e_root.findtext("maxrpm"), f"{e_path}: <maxrpm>", default=0.0)
+    diameter = _value(t_root.find("diameter"), _LENGTH, "IN", f"{t_path}: <diameter>", default=0.0)
+    gear = number(t_root.findtext("gearratio"), f"{t_path}: <gearratio>", default=1.0)
+    if gear <= 0:
+        raise ForeignModelError(f"{t_path}: <gearratio>: must be positive, got {gear:g}")
+    rpm_range = tuple(number(t_root.findtext(k), f"{t_path}: <{k}>", default=0.0) for k in ("minrpm", "maxrpm"))
     pitches = tuple(t_root.findtext(k) for k in ("minpitch", "maxpitch"))
     governed = pitches[0] != pitches[1] and rpm_range[0] != rpm_range[1]
-    thrust = _value(e_root.find("milthrust"), _FORCE, "LBS", f"engine {efile!r} milthrust", default=0.0)
+    thrust = _value(e_root.find("milthrust"), _FORCE, "LBS", f"{e_path}: <milthrust>", default=0.0)
     return ForeignEngine(engine_file=efile, thruster_file=thr.get("file", ""), engine_type=e_root.tag,
                          thruster_type=t_root.tag, max_power_w=power, max_rpm=rpm,
                          propeller_diameter_m=diameter, gear_ratio=gear,
@@ -279,6 +441,9 @@ def read_model(model: str, root: str | Path | None = None) -> ForeignModel:
         cannot drive (the message names it).
     """
     xml, jroot = resolve(model, root)
+    if not re.fullmatch(r"[A-Za-z0-9_+-][A-Za-z0-9_.+ -]*", xml.stem):
+        raise ForeignModelError(f"model {model!r}: its aircraft file's name {xml.name!r} is not a model name "
+                                "(letters, digits, '.', '-', '_', '+', spaces; not starting with '.')")
     doc = _parse(xml)
     if doc.tag != "fdm_config":
         raise ForeignModelError(f"{xml}: not a JSBSim aircraft (root element <{doc.tag}>, not <fdm_config>)")
@@ -286,9 +451,12 @@ def read_model(model: str, root: str | Path | None = None) -> ForeignModel:
     mb = doc.find("mass_balance")
     if m is None or mb is None or m.get("file") or mb.get("file"):
         raise ForeignModelError(f"{xml}: needs <metrics> and <mass_balance> in the aircraft file itself")
-    area = _value(m.find("wingarea"), _AREA, "FT2", "wing area (<metrics><wingarea>)")
-    span = _value(m.find("wingspan"), _LENGTH, "FT", "wing span (<metrics><wingspan>)")
-    chord = _value(m.find("chord"), _LENGTH, "FT", "chord (<metrics><chord>)", default=area / span)
+    area = _value(m.find("wingarea"), _AREA, "FT2", f"{xml}: wing area (<metrics><wingarea>)")
+    span = _value(m.find("wingspan"), _LENGTH, "FT", f"{xml}: wing span (<metrics><wingspan>)")
+    for what, x in (("<metrics><wingarea>", area), ("<metrics><wingspan>", span)):
+        if x <= 0:
+            raise ForeignModelError(f"{xml}: {what}: must be positive, got {x:g}")
+    chord = _value(m.find("chord"), _LENGTH, "FT", f"{xml}: chord (<metrics><chord>)", default=0.0) or area / span
     ht_area = _value(m.find("htailarea"), _AREA, "FT2", "htailarea", default=0.0)
     ht_arm = _value(m.find("htailarm"), _LENGTH, "FT", "htailarm", default=0.0)
     vt_area = _value(m.find("vtailarea"), _AREA, "FT2", "vtailarea", default=0.0)
@@ -326,6 +494,7 @@ def read_model(model: str, root: str | Path | None = None) -> ForeignModel:
     if missing:
         raise ForeignModelError(f"{xml}: its flight controls never read {', '.join(missing)}, "
                                 "a control the autopilot cannot find")
+    section_files(xml, jroot, doc)  # every other file it names found, and a name, now: not as the wrapper is written
     header = doc.find("fileheader")
     desc = " ".join((header.findtext("description") if header is not None else "") .split()) or xml.stem
     return ForeignModel(
@@ -349,16 +518,18 @@ class GovernedPropeller:
     ixx_file_kgm2: float  # as the model's file gives it [kg m^2]
 
 
-def _table_2d(table: ET.Element) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """(rows, columns, values) of a 2-D JSBSim table, or None for a table of another shape."""
+def _table_2d(table: ET.Element, where: str = "") -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """(rows, columns, values) of a 2-D JSBSim table, or None for a table of another shape; a
+    value that is not a number is refused naming ``where`` and the table."""
     data = table.findtext("tableData")
     if data is None:
         return None
     lines = [ln.split() for ln in data.strip().splitlines() if ln.split()]
     if len(lines) < 3 or any(len(ln) != len(lines[0]) + 1 for ln in lines[1:]):
         return None
-    cols = np.array([float(x) for x in lines[0]])
-    body = np.array([[float(x) for x in ln] for ln in lines[1:]])
+    what = f"{where}<table name={table.get('name')!r}><tableData>"
+    cols = np.array([number(x, what) for x in lines[0]])
+    body = np.array([[number(x, what) for x in ln] for ln in lines[1:]])
     return body[:, 0], cols, body[:, 1:]
 
 
@@ -382,11 +553,11 @@ def governed_propeller(path: Path, engine: ForeignEngine, lever: float = PROPELL
 
     doc = _parse(path)
     cp_el = doc.find("table[@name='C_POWER']")
-    parsed = _table_2d(cp_el) if cp_el is not None else None
+    parsed = _table_2d(cp_el, f"{path}: ") if cp_el is not None else None
     if parsed is None:
         raise ForeignModelError(f"{path}: a variable-pitch propeller without a 2-D C_POWER table (J, pitch)")
     j, beta, cp = parsed
-    lo, hi = (float((doc.findtext(k) or "0").split()[0]) for k in ("minrpm", "maxrpm"))
+    lo, hi = (number(doc.findtext(k), f"{path}: <{k}>", default=0.0) for k in ("minrpm", "maxrpm"))
     rpm = lo + (hi - lo) * lever
     n = rpm / 60.0
     d = engine.propeller_diameter_m
@@ -410,9 +581,9 @@ def governed_propeller(path: Path, engine: ForeignEngine, lever: float = PROPELL
     for key in ("minpitch", "maxpitch", "reversepitch"):
         el = doc.find(key)
         if el is not None and el.text and el.text.strip():
-            el.text = f" {float(el.text.split()[0]) * scale:.8g} "
+            el.text = f" {number(el.text, f'{path}: <{key}>') * scale:.8g} "
     for table in doc.findall("table"):
-        if table.get("name") in ("C_THRUST", "C_POWER") and (t := _table_2d(table)) is not None:
+        if table.get("name") in ("C_THRUST", "C_POWER") and (t := _table_2d(table, f"{path}: ")) is not None:
             rows, cols, vals = t
             head = "".join(f"{c * scale:14.8g}" for c in cols)
             body = "\n".join(f"{r:10.5g}" + "".join(f"{v:14.8g}" for v in line)
@@ -567,39 +738,46 @@ def loaded(model: ForeignModel, gross_kg: float) -> ForeignModel:
 
 
 def write_wrapper(model: ForeignModel, out_root: str | Path, autopilot_xml: str) -> Path:
-    """Write the wrapper aircraft under ``out_root/<model name>/`` (replacing an older one) and
-    return ``out_root`` (JSBSim's aircraft path for it). The model's own files are only read;
-    a model :func:`loaded` to a weight gets its ballast in the copy."""
+    """Write the wrapper aircraft under ``out_root/<model name>/`` and return ``out_root`` (JSBSim's
+    aircraft path for it). The model's own files are only read; a model :func:`loaded` to a
+    weight gets its ballast in the copy.
+
+    The copy holds the aircraft file and the files it names (found as JSBSim finds them), nothing
+    else of the model's directory. It is written beside its place and renamed there; an older
+    wrapper there (the directory carries :data:`WRAPPER_MARK`) is replaced, and a directory that is
+    not one is refused, never removed.
+    """
     out_root = Path(out_root).resolve()
     out_root.mkdir(parents=True, exist_ok=True)
     target = out_root / model.name
     if target.resolve() == model.xml_path.parent:
         raise ForeignModelError(f"the wrapper for {model.name!r} would overwrite the model itself: "
                                 "choose another output directory")
-    text = model.xml_path.read_text(encoding="utf-8")
+    if target.is_symlink() or (target.exists() and not (target / WRAPPER_MARK).is_file()):
+        raise ForeignModelError(f"{target} exists and is not a wrapper uavflight wrote (it has no {WRAPPER_MARK}); "
+                                "it is not replaced: give another work directory, or move it")
+    text = xml_text(model.xml_path)
     start = text.find("<flight_control")
     fcs_text = text[start:text.find("</flight_control>")]
     fcs_reads_throttle = re.search(rf"\b{re.escape(THROTTLE_CMD)}\b", fcs_text) is not None
+    doc = ET.fromstring(text.encode("utf-8"))
+    # every file the copy needs, found (and checked) before anything is written
+    copies: list[tuple[Path, Path]] = []
+    for e in model.engines:
+        for f in (e.engine_file, e.thruster_file):
+            copies.append((engine_files(model.xml_path, model.root, f), Path("Engines") / file_name(f, f"{f!r}")))
+    copies += section_files(model.xml_path, model.root, doc)
     tmp = Path(tempfile.mkdtemp(prefix=f".{model.name}.", suffix=".tmp", dir=out_root))
     try:
-        shutil.copytree(model.xml_path.parent, tmp, dirs_exist_ok=True)
+        (tmp / WRAPPER_MARK).write_text(f"uavflight's wrapper of {model.xml_path}; replaced by the next one\n",
+                                        encoding="utf-8")
+        for src, rel in copies:
+            (tmp / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(src, tmp / rel)
         for e in model.engines:
-            (tmp / "Engines").mkdir(exist_ok=True)
-            for f in (e.engine_file, e.thruster_file):
-                shutil.copyfile(engine_files(model.xml_path, model.root, f), tmp / "Engines" / f"{f}.xml")
             if e.governor_rpm is not None:
                 copy = governed_propeller(engine_files(model.xml_path, model.root, e.thruster_file), e)
-                (tmp / "Engines" / f"{e.thruster_file}.xml").write_text(copy.xml, encoding="utf-8")
-        doc = ET.fromstring(text.encode("utf-8"))
-        for s in doc.findall("system"):
-            f = s.get("file")
-            if f is None:
-                continue
-            here = [tmp / d / f"{f}.xml" for d in ("Systems", "systems")]
-            if not any(h.is_file() for h in here):
-                src = _find_file([model.root / "systems" / f"{f}.xml"], f"system file {f!r}")
-                (tmp / "Systems").mkdir(exist_ok=True)
-                shutil.copyfile(src, tmp / "Systems" / f"{f}.xml")
+                (tmp / "Engines" / file_name(e.thruster_file, "")).write_text(copy.xml, encoding="utf-8")
         (tmp / "Systems").mkdir(exist_ok=True)
         (tmp / "Systems" / f"{AUTOPILOT_FILE}.xml").write_text(autopilot_xml, encoding="utf-8")
         (tmp / "Systems" / f"{INTERFACE_FILE}.xml").write_text(
@@ -612,9 +790,13 @@ def write_wrapper(model: ForeignModel, out_root: str | Path, autopilot_xml: str)
             aircraft = _with_ballast(aircraft, model.ballast_kg)
         (tmp / f"{model.name}.xml").write_text(aircraft, encoding="utf-8")
         tmp.chmod(0o755)
-        if target.exists():
-            shutil.rmtree(target)
-        tmp.rename(target)
+        if target.exists():  # an older wrapper (its mark checked above): moved aside, then removed
+            old = Path(tempfile.mkdtemp(prefix=f".{model.name}.old-", dir=out_root))
+            target.rename(old / model.name)
+            tmp.rename(target)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            tmp.rename(target)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

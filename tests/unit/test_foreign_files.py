@@ -1,0 +1,220 @@
+"""A JSBSim model uavflight did not write, read as a hostile file: the names it gives are names,
+its numbers numbers, its encoding the one it declares, its links kept inside its directory, and the
+wrapper's directory replaced only when it is a wrapper. Everything here is refused (or written)
+before anything is flown: the model's files are read, no JSBSim session is opened."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from uavflight.cli import main
+from uavflight.jsbsim_xml.foreign import (
+    WRAPPER_MARK,
+    ForeignModelError,
+    default_root,
+    file_name,
+    read_model,
+    write_wrapper,
+)
+
+STOCK = default_root()
+
+
+def _cli(*argv: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = main(list(argv))
+    return status, out.getvalue(), err.getvalue()
+
+
+def _model(tmp_path: Path, name: str = "c172p", thruster: str = "prop_75in2f", engine: str = "eng_io320") -> Path:
+    """A copy of a stock model as a model directory of its own: its aircraft file, and its engine and
+    thruster in its ``Engines/``."""
+    d = tmp_path / "models" / name
+    (d / "Engines").mkdir(parents=True)
+    shutil.copyfile(STOCK / "aircraft" / name / f"{name}.xml", d / f"{name}.xml")
+    for f in (engine, thruster):
+        shutil.copyfile(STOCK / "engine" / f"{f}.xml", d / "Engines" / f"{f}.xml")
+    return d
+
+
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, old
+    path.write_text(text.replace(old, new, 1))
+
+
+def _refused(argv: list[str], *needles: str) -> str:
+    status, out, err = _cli(*argv)
+    assert status == 2, (status, err)
+    assert "Traceback" not in err and out == "" and len(err.splitlines()) == 1, err
+    for n in needles:
+        assert n in err, err
+    return err
+
+
+# ----------------------------------------------------------------------------- the wrapper's directory
+
+
+def test_identify_never_removes_a_work_directory_it_did_not_write(tmp_path):
+    """Issue: ``identify --work w`` removed ``w/c172p`` whatever it held."""
+    work = tmp_path / "w"
+    (work / "c172p").mkdir(parents=True)
+    (work / "c172p" / "notes.txt").write_text("notes")
+    _refused(["identify", "c172p", "--work", str(work), "--no-stall"], str(work / "c172p"),
+             "is not a wrapper uavflight wrote")
+    assert (work / "c172p" / "notes.txt").read_text() == "notes"
+    assert sorted(p.name for p in work.iterdir()) == ["c172p"]  # no partial copy, no lock left
+
+
+def test_an_older_wrapper_is_replaced(tmp_path):
+    fm = read_model("c172p")
+    write_wrapper(fm, tmp_path, "<system name='a'/>")
+    assert (tmp_path / "c172p" / WRAPPER_MARK).is_file()
+    write_wrapper(fm, tmp_path, "<system name='b'/>")
+    assert "name='b'" in (tmp_path / "c172p" / "Systems" / "uavflight-autopilot.xml").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["c172p"]
+
+
+def test_a_link_in_the_wrappers_place_is_not_followed(tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (elsewhere / WRAPPER_MARK).write_text("x")
+    (tmp_path / "w").mkdir()
+    (tmp_path / "w" / "c172p").symlink_to(elsewhere)
+    with pytest.raises(ForeignModelError, match="is not a wrapper uavflight wrote"):
+        write_wrapper(read_model("c172p"), tmp_path / "w", "<system/>")
+    assert (elsewhere / WRAPPER_MARK).exists()
+
+
+# ----------------------------------------------------------------------------- names, not paths
+
+
+@pytest.mark.parametrize("name", ["../../../escape_eng", "/etc/passwd", "Engines/../../x", "..", "a\\b", "a\x01b", ""])
+def test_a_file_name_with_a_path_in_it_is_refused(name):
+    with pytest.raises(ForeignModelError, match="is not a plain file name"):
+        file_name(name, "c172p.xml: <engine>")
+
+
+def test_names_jsbsim_takes_are_taken():
+    assert file_name("Continental A-65-8", "") == "Continental A-65-8.xml"  # the J3Cub's
+    assert file_name("Conventional Controls.xml", "") == "Conventional Controls.xml"  # JSBSim adds no second .xml
+
+
+def test_an_engine_named_outside_the_model_is_refused_and_nothing_copied(tmp_path):
+    """Issue: ``<engine file="../../../escape_eng">`` made identify copy a file outside its work directory."""
+    model = _model(tmp_path)
+    escape = tmp_path / "escape_eng.xml"
+    shutil.copyfile(model / "Engines" / "eng_io320.xml", escape)
+    _edit(model / "c172p.xml", 'engine file="eng_io320"', 'engine file="../../../escape_eng"')
+    work = tmp_path / "work"
+    _refused(["identify", str(model), "--work", str(work), "--no-stall"], "<engine file='../../../escape_eng'>",
+             "is not a plain file name")
+    assert not work.exists() or not any(work.rglob("*.xml"))
+
+
+def test_a_link_out_of_the_model_directory_is_refused(tmp_path):
+    model = _model(tmp_path)
+    outside = tmp_path / "outside.xml"
+    shutil.move(model / "Engines" / "eng_io320.xml", outside)
+    (model / "Engines" / "eng_io320.xml").symlink_to(outside)
+    err = _refused(["identify", str(model), "--no-stall"], "is a link to", "outside")
+    assert "<engine file='eng_io320'>" in err
+
+
+def test_only_the_files_the_model_names_are_copied(tmp_path):
+    """Issue: a symlink loop in the model's directory was a shutil.Error traceback, and a link to a
+    large directory was copied whole into the work directory."""
+    model = _model(tmp_path)
+    (model / "loop").symlink_to(model / "loop")
+    (model / "big").symlink_to(Path(os.__file__).parent)  # the standard library
+    (model / "notes.txt").write_text("not the model's")
+    write_wrapper(read_model(str(model)), tmp_path / "w", "<system/>")
+    copied = sorted(str(p.relative_to(tmp_path / "w" / "c172p")) for p in (tmp_path / "w" / "c172p").rglob("*"))
+    assert copied == [WRAPPER_MARK, "Engines", "Engines/eng_io320.xml", "Engines/prop_75in2f.xml", "Systems",
+                      "Systems/uavflight-autopilot.xml", "Systems/uavflight-interface.xml", "c172p.xml"]
+
+
+def test_a_model_file_name_that_is_no_name_is_refused(tmp_path):
+    model = _model(tmp_path)
+    odd = tmp_path / "..xml"
+    shutil.copyfile(model / "c172p.xml", odd)
+    with pytest.raises(ForeignModelError, match="is not a model name"):
+        read_model(str(odd))
+
+
+# ----------------------------------------------------------------------------- values and encodings
+
+
+@pytest.mark.parametrize(("where", "old", "new", "names"), [
+    ("c172p.xml", '<wingarea unit="FT2"> 174 </wingarea>', '<wingarea unit="FT2"> lots </wingarea>',
+     ("<metrics><wingarea>", "'lots' is not a number")),
+    ("c172p.xml", '<wingarea unit="FT2"> 174 </wingarea>', '<wingarea unit="FT2"> nan </wingarea>',
+     ("<wingarea>", "not a finite number")),
+    ("c172p.xml", '<wingspan unit="FT"> 35.8 </wingspan>', '<wingspan unit="FT"> 0 </wingspan>',
+     ("<metrics><wingspan>: must be positive",)),
+    ("Engines/eng_io320.xml", "2700.0", "fast", ("eng_io320.xml: <maxrpm>", "'fast' is not a number")),
+])
+def test_a_malformed_value_names_the_file_and_element(tmp_path, where, old, new, names):
+    """Issue: a non-numeric <wingarea> (and maxrpm, gearratio, table data) was a ValueError traceback."""
+    model = _model(tmp_path)
+    _edit(model / where, old, new)
+    _refused(["identify", str(model), "--no-stall"], *names)
+
+
+def test_a_malformed_gear_ratio_and_table_of_a_governed_propeller(tmp_path):
+    model = _model(tmp_path, "c310", "propC10v", "engIO470D")
+    shutil.copyfile(STOCK / "systems" / "GNCUtilities.xml", model / "GNCUtilities.xml")
+    shutil.copyfile(STOCK / "aircraft" / "c310" / "c310ap.xml", model / "c310ap.xml")
+    prop = model / "Engines" / "propC10v.xml"
+    good = prop.read_text()
+    prop.write_text(good.replace("</propeller>", "<gearratio> one </gearratio></propeller>"))
+    _refused(["identify", str(model), "--no-stall"], "propC10v.xml: <gearratio>", "'one' is not a number")
+    rows = good[good.index('<table name="C_POWER"'):]
+    row = rows.splitlines()[5]
+    prop.write_text(good.replace(row, row.replace(row.split()[1], "x1", 1), 1))
+    _refused(["identify", str(model), "--no-stall", "--work", str(tmp_path / "w")],
+             "propC10v.xml: <table name='C_POWER'><tableData>", "'x1' is not a number")
+
+
+def test_a_latin_1_model_that_says_so_is_read_and_copied_as_utf_8(tmp_path):
+    """Issue: a Latin-1 model that declares its encoding was parsed, then re-read as UTF-8 and failed."""
+    model = _model(tmp_path)
+    text = (model / "c172p.xml").read_text()
+    text = text.replace('<?xml version="1.0"?>', '<?xml version="1.0" encoding="ISO-8859-1"?>', 1)
+    text = text.replace("Cessna C-172", "Cessna C-172 \u00e9t\u00e9", 1)
+    (model / "c172p.xml").write_bytes(text.encode("latin-1"))
+    fm = read_model(str(model))
+    assert "\u00e9t\u00e9" in fm.description
+    write_wrapper(fm, tmp_path / "w", "<system/>")
+    copy = (tmp_path / "w" / "c172p" / "c172p.xml").read_bytes()
+    assert copy.startswith(b'<?xml version="1.0" encoding="UTF-8"?>')
+    assert "\u00e9t\u00e9".encode() in copy
+    import xml.etree.ElementTree as ET
+
+    assert "\u00e9t\u00e9" in ET.fromstring(copy).findtext("fileheader/description")
+
+
+@pytest.mark.parametrize(("data", "needle"), [
+    (b'<?xml version="1.0" encoding="klingon"?><fdm_config/>', "cannot read it as JSBSim XML"),
+    (b"\xff\xfe<\x00f\x00", "cannot read it as JSBSim XML"),
+    (b"<fdm_config>" * 3, "cannot read it as JSBSim XML"),
+])
+def test_a_model_file_that_is_no_xml_is_refused(tmp_path, data, needle):
+    model = tmp_path / "m" / "m"
+    model.mkdir(parents=True)
+    (model / "m.xml").write_bytes(data)
+    _refused(["identify", str(model), "--no-stall"], needle)
+
+
+def test_a_fifo_as_an_engine_file_is_refused_without_waiting(tmp_path):
+    model = _model(tmp_path)
+    (model / "Engines" / "eng_io320.xml").unlink()
+    os.mkfifo(model / "Engines" / "eng_io320.xml")
+    _refused(["identify", str(model), "--no-stall"], "eng_io320.xml is not a regular file")
