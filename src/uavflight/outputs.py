@@ -16,7 +16,10 @@ check that an output path can be written before any flying, and output sets.
   which run it was. An existing ``DIR`` is replaced only when it is empty or holds nothing but
   what a set holds (:data:`SET_FILES`, CSVs, PNGs, ``aircraft/``), never the current directory:
   no rerun removes a file it did not write. Other exceptions get a note (``add_note``) naming
-  what was not written.
+  what was not written. A set is put in place only when no SIGINT or SIGTERM arrived while it was
+  written (:func:`uavflight.parallel.raise_if_stopped`), even one whose exception Python dropped.
+- :func:`output_lock` refuses a second writer of the same output (another uavflight writing it
+  now) rather than letting the two runs replace each other's files.
 """
 
 from __future__ import annotations
@@ -24,9 +27,11 @@ from __future__ import annotations
 import contextlib
 import datetime as _dt
 import errno
+import fcntl
 import hashlib
 import os
 import shutil
+import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -82,9 +87,17 @@ def _probe(directory: Path, option: str) -> None:
         raise UavflightError(f"{option}: cannot write in {directory}: {exc.strerror or exc}") from None
 
 
+def _kind(mode: int) -> str:
+    kinds = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+             (stat.S_ISSOCK, "a socket"), (stat.S_ISDIR, "a directory"))
+    return next((name for test, name in kinds if test(mode)), "a special file")
+
+
 def check_writable_dir(path: str | os.PathLike, option: str) -> Path:
     """``path`` as a directory that exists and can be written, or can be created where it can be
     written; a :class:`UavflightError` naming ``option`` otherwise. Creates nothing."""
+    if not str(path).strip():
+        raise UavflightError(f"{option}: must not be empty; give a directory")
     path = Path(path)
     base = _existing_ancestor(path.absolute())
     if not base.is_dir():
@@ -96,9 +109,16 @@ def check_writable_dir(path: str | os.PathLike, option: str) -> Path:
 def check_writable_file(path: str | os.PathLike, option: str) -> Path:
     """``path`` as a file that can be written (its directory existing or creatable, the file not a
     directory); a :class:`UavflightError` naming ``option`` otherwise. Creates nothing."""
+    if not str(path).strip():
+        raise UavflightError(f"{option}: must not be empty; give a file name")
     path = Path(path)
     if path.is_dir():
         raise UavflightError(f"{option}: {path} is a directory; give a file name")
+    with contextlib.suppress(OSError):
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode):  # a device, a FIFO, a socket: replaced by the rename, never written
+            raise UavflightError(f"{option}: {path} is not a regular file ({_kind(mode)}); give the name of a "
+                                 "file to write")
     if path.exists() and not os.access(path, os.W_OK):
         raise UavflightError(f"{option}: {path} cannot be written (permission denied)")
     base = _existing_ancestor(path.absolute().parent)
@@ -140,12 +160,14 @@ class OutputSet:
 
 @contextlib.contextmanager
 def output_set(final: str | os.PathLike, option: str = "-o/--output",
-               also: tuple[str | os.PathLike | None, ...] = ()) -> Iterator[OutputSet]:
+               also: tuple[str | os.PathLike | None, ...] = (), files: tuple[str, ...] = ()) -> Iterator[OutputSet]:
     """An output directory written whole or not at all (see the module's text).
 
     Yields an :class:`OutputSet` whose ``path`` (a temporary sibling of ``final``) takes every
     file; the set is renamed to ``final`` when the block ends normally. ``also``: directories the
-    caller writes into ``final`` after the block (an export), which an earlier set may hold.
+    caller writes into ``final`` after the block (an export), which an earlier set may hold;
+    ``files``: names of files a set of this command holds besides :data:`SET_FILES`. The set is
+    locked (:func:`output_lock`) from the check to the rename.
 
     Raises
     ------
@@ -155,20 +177,30 @@ def output_set(final: str | os.PathLike, option: str = "-o/--output",
         in place, and a previous set at ``final`` is as it was. Any other exception (an error of
         the run, SIGTERM, Ctrl-C) goes on unchanged, after the same clean-up.
     """
+    if not str(final).strip():
+        raise UavflightError(f"{option}: must not be empty; give a directory for the outputs")
     final = Path(final)
     # a directory the run writes into the set's place after it is renamed (``--export DIR`` under
     # ``-o DIR``) is the run's too: replaced with the set, written anew
     extra = {Path(a).name for a in also if a is not None and Path(a).absolute().parent == final.absolute()}
-    _check_replaceable(final, option, extra)
+    _check_replaceable(final, option, extra, set(files))
     check_writable_dir(final.parent if str(final.parent) else Path("."), option)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        tmp = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}.partial-"))
-    except OSError as exc:
-        raise UavflightError(f"{option}: cannot write in {final.parent}: {_what_failed(exc)}") from None
-    os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it 0700; give it an ordinary directory's mode
+    with output_lock(final, option):
+        _check_replaceable(final, option, extra, set(files))  # again, now that no other run writes it
+        try:
+            tmp = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}.partial-"))
+        except OSError as exc:
+            raise UavflightError(f"{option}: cannot write in {final.parent}: {_what_failed(exc)}") from None
+        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes it 0700; give it an ordinary directory's mode
+        yield from _filled(final, tmp, option)
+
+
+def _filled(final: Path, tmp: Path, option: str) -> Iterator[OutputSet]:
+    from .parallel import raise_if_stopped
+
     try:
         yield OutputSet(final, tmp)
+        raise_if_stopped()  # a signal whose exception was dropped (in a __del__, a callback) still stops the set
         _put_in_place(tmp, final)
     except OSError as exc:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -183,12 +215,14 @@ def output_set(final: str | os.PathLike, option: str = "-o/--output",
 
 #: What an output set holds (``uavflight run``/``report`` of a spec or a script): a directory that
 #: holds anything else is not replaced, so that no rerun can remove a file it did not write.
-SET_FILES = ("results.json", "report.md", "index.html", "validation.json", "validation.md", "validation.html")
+SET_FILES = ("results.json", "report.md", "index.html", "validation.json", "validation.md", "validation.html",
+             "identified-spec.yaml")
 SET_SUFFIXES = (".csv", ".png")
 SET_DIRS = ("aircraft",)
 
 
-def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset()) -> None:
+def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset(), files: set[str] = frozenset()
+                       ) -> None:
     """``final`` absent, an empty directory, or an earlier output set (only what a set holds)."""
     if not final.exists():
         return
@@ -200,12 +234,54 @@ def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset()) 
                              "for the outputs (it is replaced whole by every run)")
     for entry in sorted(final.iterdir()):
         name = entry.name
-        ours = (entry.is_dir() and (name in SET_DIRS or name in extra)) or (entry.is_file() and (name in SET_FILES
-                                                                              or name.endswith(SET_SUFFIXES)))
+        ours = (entry.is_dir() and not entry.is_symlink() and (name in SET_DIRS or name in extra)) or (
+            entry.is_file() and (name in SET_FILES or name in files or name.endswith(SET_SUFFIXES)))
+        if not ours and (name in SET_FILES or name in files or name.endswith(SET_SUFFIXES)):
+            raise UavflightError(f"{option}: {final} holds {name!r}, which is not a regular file as an output set's "
+                                 f"is; the directory is replaced whole by every run, so give a new or empty one "
+                                 f"(or move {name!r} out)")
         if not ours:
             raise UavflightError(f"{option}: {final} holds {name!r}, which no uavflight output set has; the "
                                  "directory is replaced whole by every run, so give a new or empty one (or move "
                                  f"{name!r} out)")
+
+
+@contextlib.contextmanager
+def output_lock(path: str | os.PathLike, option: str) -> Iterator[None]:
+    """While open, no other uavflight can open a lock on ``path`` (an output being written): a
+    second writer is refused at once, naming ``option``, instead of replacing the first one's files.
+
+    The lock is ``fcntl.flock`` on a hidden file beside ``path`` (``.NAME.lock``), removed when the
+    block ends; the kernel drops it when the process dies, so a killed run leaves no stale lock.
+    """
+    path = Path(path)
+    parent = path.parent if str(path.parent) else Path(".")
+    parent.mkdir(parents=True, exist_ok=True)
+    lock = parent / f".{path.name}.lock"
+    while True:
+        try:
+            fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o666 & ~_umask())
+        except OSError as exc:
+            raise UavflightError(f"{option}: cannot write in {parent}: {_what_failed(exc)}") from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            raise UavflightError(f"{option}: another uavflight is writing {path} now; wait for it to finish, "
+                                 "or give another output") from None
+        try:  # the lock file another run removed while this one waited to open it is no lock
+            same = os.stat(lock).st_ino == os.fstat(fd).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
+        os.close(fd)
+    try:
+        yield
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(lock)
+        os.close(fd)
 
 
 def _put_in_place(tmp: Path, final: Path) -> None:
@@ -225,4 +301,4 @@ def _put_in_place(tmp: Path, final: Path) -> None:
 
 
 __all__ = ["SET_DIRS", "SET_FILES", "SET_SUFFIXES", "OutputSet", "atomic_write_bytes", "atomic_write_text",
-           "check_writable_dir", "check_writable_file", "output_set", "run_identity"]
+           "check_writable_dir", "check_writable_file", "output_lock", "output_set", "run_identity"]

@@ -33,7 +33,9 @@ from __future__ import annotations
 
 import contextlib
 import importlib
+import logging
 import os
+import re
 import signal
 import sys
 import threading
@@ -82,6 +84,33 @@ def default_workers() -> int:
         return max(os.cpu_count() or 1, 1)
 
 
+#: Local worker processes allowed per core (``-j``, ``--local-cluster``): each is an interpreter
+#: with JSBSim, numpy and scipy loaded (about 100 MB); more than a few per core only queue for the
+#: cores, and thousands exhaust the machine's memory or process table. A cluster takes more.
+JOBS_PER_CORE = 4
+#: ... and at least this many on any machine [-].
+MIN_JOBS_LIMIT = 16
+
+
+def max_workers() -> int:
+    """The most local worker processes a command starts: :data:`JOBS_PER_CORE` per core, at least
+    :data:`MIN_JOBS_LIMIT`."""
+    return max(JOBS_PER_CORE * default_workers(), MIN_JOBS_LIMIT)
+
+
+def check_workers(n: int | None, option: str) -> int | None:
+    """``n`` local worker processes (``option`` given on the command line), refused (exit 2) below 1
+    or above :func:`max_workers`; None stays None (the default)."""
+    if n is None:
+        return None
+    if n < 1:
+        raise UavflightError(f"{option}: must be at least 1, got {n}")
+    if n > max_workers():
+        raise UavflightError(f"{option}: at most {max_workers()} local worker processes on this machine "
+                             f"({JOBS_PER_CORE} per core), got {n}; a Dask cluster (--scheduler) takes more")
+    return n
+
+
 def _timed_call(fn: Callable[..., Any], args: tuple) -> tuple[Any, float]:
     t0 = time.perf_counter()
     value = fn(*args)
@@ -101,22 +130,57 @@ def _die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
-def _raise_terminated(signum: int, frame: Any) -> None:
-    raise TerminatedError(f"stopped by signal {signal.Signals(signum).name}")
+#: The signal that stopped the run, once one arrived (None before): kept, so that an exception the
+#: handler raised and Python dropped (raised inside a ``__del__`` or a weakref callback, printed as
+#: "Exception ignored") still stops the run at the next :func:`raise_if_stopped`.
+_stopped_by: int | None = None
+
+
+def _stop(signum: int, frame: Any) -> None:
+    global _stopped_by
+    _stopped_by = signum
+    raise _stop_exception(signum)
+
+
+def _stop_exception(signum: int) -> KeyboardInterrupt:
+    if signum == signal.SIGINT:
+        return KeyboardInterrupt()
+    return TerminatedError(f"stopped by signal {signal.Signals(signum).name}")
+
+
+def raise_if_stopped() -> None:
+    """Raise again the SIGINT or SIGTERM that arrived while :func:`terminate_as_interrupt` was open
+    (its first exception may have been dropped): the points where a run commits to a result (an
+    output set renamed into place, a record written, the exit status) call it."""
+    if _stopped_by is not None:
+        raise _stop_exception(_stopped_by)
 
 
 @contextlib.contextmanager
 def terminate_as_interrupt() -> Iterator[None]:
-    """While open, SIGTERM raises :class:`~uavflight.errors.TerminatedError` in the main thread
-    (the previous handler is put back afterwards). Outside the main thread it does nothing."""
+    """While open, SIGTERM raises :class:`~uavflight.errors.TerminatedError` in the main thread, and
+    SIGINT ``KeyboardInterrupt``, both remembered for :func:`raise_if_stopped` (the previous
+    handlers are put back afterwards, and the memory cleared when the outermost block ends).
+    Outside the main thread it does nothing."""
+    global _stopped_by
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    outermost = signal.getsignal(signal.SIGTERM) is not _stop
+    if outermost:
+        _stopped_by = None
+    previous = signal.signal(signal.SIGTERM, _stop)
+    # SIGINT only where Python's own handler has it (not where it is ignored, in a worker)
+    ours = signal.getsignal(signal.SIGINT) in (signal.default_int_handler, _stop)
+    previous_int = signal.signal(signal.SIGINT, _stop) if ours else None
     try:
         yield
     finally:
         signal.signal(signal.SIGTERM, previous)
+        if previous_int is not None:
+            signal.signal(signal.SIGINT, previous_int)
+        if outermost:
+            _stopped_by = None
 
 
 def _worker_main(conn: Any, parent_pid: int, preload: Sequence[str] = ()) -> None:
@@ -181,9 +245,14 @@ class LocalPool:
     ``preload``: modules each worker imports as it starts, before its first task. A spawned worker
     starts from a bare interpreter; importing numpy, scipy and jsbsim takes it about 0.9 s, which
     a preload spends while the parent is still generating the aircraft.
+
+    ``workers`` is a ceiling: ``prestart`` of them (default one per core, at most ``workers``) start
+    at once, the others only when a task waits and every started one is busy, so that a pool never
+    has more workers than it was given tasks at once.
     """
 
-    def __init__(self, workers: int | None = None, retries: int = RETRIES, preload: Sequence[str] = ()):
+    def __init__(self, workers: int | None = None, retries: int = RETRIES, preload: Sequence[str] = (),
+                 prestart: int | None = None):
         import multiprocessing
 
         if workers is not None and workers < 1:
@@ -192,7 +261,8 @@ class LocalPool:
         self.retries = retries
         self._ctx = multiprocessing.get_context("spawn")
         self._preload = tuple(preload)
-        self._pool = [_Worker(self._ctx, self._preload) for _ in range(self.workers)]
+        first = min(self.workers, default_workers() if prestart is None else max(prestart, 0))
+        self._pool = [_Worker(self._ctx, self._preload) for _ in range(first)]
         self._queue: deque[_Task] = deque()
         self._done: deque[Outcome] = deque()
         self._next_id = 0
@@ -212,6 +282,9 @@ class LocalPool:
         self._dispatch()
 
     def _dispatch(self) -> None:
+        idle = sum(w.task is None for w in self._pool)
+        for _ in range(min(len(self._queue) - idle, self.workers - len(self._pool))):
+            self._pool.append(_Worker(self._ctx, self._preload))
         for w in self._pool:
             if w.task is None and self._queue:
                 task = self._queue.popleft()
@@ -236,6 +309,7 @@ class LocalPool:
         from multiprocessing.connection import wait
 
         while not self._done:
+            raise_if_stopped()
             busy = [w for w in self._pool if w.task is not None]
             if not busy:
                 raise UavflightError("next_done: nothing is pending")
@@ -359,6 +433,23 @@ class DaskExecutor:
 
 
 @contextlib.contextmanager
+def _quiet_dask() -> Iterator[None]:
+    """Dask's own INFO and WARNING lines (a cluster's start and shutdown: closed streams, workers
+    stopped) off stderr while the block runs; its errors still show."""
+    import logging
+
+    loggers = [logging.getLogger(name) for name in ("distributed", "tornado", "asyncio")]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.ERROR)
+    try:
+        yield
+    finally:
+        for lg, level in zip(loggers, levels, strict=True):
+            lg.setLevel(level)
+
+
+@contextlib.contextmanager
 def local_cluster(workers: int) -> Iterator[DaskExecutor]:
     """A Dask ``LocalCluster`` of ``workers`` single-threaded worker processes, stopped on exit."""
     try:
@@ -366,31 +457,56 @@ def local_cluster(workers: int) -> Iterator[DaskExecutor]:
         from dask.distributed import Client, LocalCluster
     except ImportError:
         raise UavflightError("--local-cluster needs Dask: pip install 'uavflight[cluster]'") from None
-    if workers < 1:
-        raise UavflightError(f"--local-cluster: must be at least 1 worker, got {workers}")
+    check_workers(workers, "--local-cluster")
     # the worker's statistical profiler samples every thread's stack each 10 ms (the
     # distributed.worker.profile settings of distributed's distributed.yaml) for the dashboard,
     # which these clusters do not serve: on a machine whose cores the flights fill, it is time
     # taken from them
-    with dask.config.set({"distributed.scheduler.allowed-failures": RETRIES,
-                          "distributed.worker.daemon": False,
-                          "distributed.worker.profile.enabled": False}), \
-            LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+    with _quiet_dask(), dask.config.set({"distributed.scheduler.allowed-failures": RETRIES,
+                                         "distributed.worker.daemon": False,
+                                         "distributed.worker.profile.enabled": False,
+                                         "logging.distributed": "error"}), \
+            LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                         silence_logs=logging.ERROR) as cluster, \
             Client(cluster) as client:
         yield DaskExecutor(client)
+
+
+#: What a scheduler address may be: Dask's schemes over the network, a host (a name, IPv4, or
+#: IPv6 in brackets) and a port (``distributed.comm.addressing.parse_address``)
+SCHEDULER_ADDRESS = re.compile(r"^(?:(?:tcp|tls|ws|wss|ucx)://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9](?:[A-Za-z0-9.-]*"
+                               r"[A-Za-z0-9])?):(\d{1,5})$")
+#: How long the scheduler is waited for [s]
+SCHEDULER_TIMEOUT_S = 20.0
+
+
+def check_scheduler_address(address: str) -> str:
+    """``address`` if it is a Dask scheduler's address (``tcp://host:8786``); a one-line
+    :class:`UavflightError` otherwise (an empty one: an unset ``$DASK_ADDRESS``)."""
+    if not address.strip():
+        raise UavflightError("--scheduler: the address is empty (an unset variable?); give the scheduler's "
+                             "address, such as tcp://host:8786, or leave --scheduler out to fly on this machine")
+    m = SCHEDULER_ADDRESS.match(address.strip())
+    if m is None or not 1 <= int(m.group(1)) <= 65535:
+        raise UavflightError(f"--scheduler: {address!r} is not a Dask scheduler's address; give "
+                             "[tcp|tls|ws|wss|ucx://]HOST:PORT, such as tcp://host:8786")
+    return address.strip()
 
 
 @contextlib.contextmanager
 def dask_scheduler(address: str) -> Iterator[DaskExecutor]:
     """A client of the Dask scheduler at ``address`` (``tcp://host:8786``), closed on exit."""
+    address = check_scheduler_address(address)
     try:
         from dask.distributed import Client
     except ImportError:
         raise UavflightError("--scheduler needs Dask: pip install 'uavflight[cluster]'") from None
     try:
-        client = Client(address, timeout="20s")
-    except (OSError, TimeoutError) as exc:
-        raise UavflightError(f"--scheduler: cannot reach the Dask scheduler at {address}: {exc}") from None
+        with _quiet_dask():
+            client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S:g}s")
+    except Exception as exc:  # Dask's own: OSError, TimeoutError, ValueError of a scheme, ...
+        why = " ".join(str(exc).split()) or type(exc).__name__
+        raise UavflightError(f"--scheduler: cannot reach the Dask scheduler at {address}: {why}") from None
     with client:
         yield DaskExecutor(client)
 
@@ -419,6 +535,7 @@ def run_tasks(executor: Any, tasks: Iterable[tuple[Any, Callable[..., Any], tupl
             if exhausted:
                 return
             continue
+        raise_if_stopped()
         yield executor.next_done()
 
 
@@ -453,5 +570,6 @@ def run_all(fn: Callable[[T], R], args: Sequence[T], jobs: int | None = None,
     return [results[i] for i in range(len(args))]
 
 
-__all__ = ["GRACE_S", "RETRIES", "DaskExecutor", "LocalPool", "Outcome", "dask_scheduler", "default_workers",
-           "local_cluster", "run_all", "run_tasks", "terminate_as_interrupt"]
+__all__ = ["GRACE_S", "JOBS_PER_CORE", "RETRIES", "DaskExecutor", "LocalPool", "Outcome", "check_scheduler_address",
+           "check_workers", "dask_scheduler", "default_workers", "local_cluster", "max_workers", "raise_if_stopped",
+           "run_all", "run_tasks", "terminate_as_interrupt"]

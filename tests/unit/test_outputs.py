@@ -144,3 +144,83 @@ def test_an_export_directory_under_the_set_is_replaced_with_it(tmp_path):
     (final / "jsbsim").mkdir()
     with pytest.raises(UavflightError, match="holds 'jsbsim'"), output_set(final):
         pass
+
+
+def test_a_second_writer_of_the_same_set_is_refused(tmp_path):
+    """Issue: two sweeps into one -o at once both printed success, one's results gone."""
+    final = tmp_path / "out"
+    with output_set(final) as s:
+        _write_set(s.path, "first")
+        with pytest.raises(UavflightError, match=r"^-o/--output: another uavflight is writing .*out now"), \
+                output_set(final):
+            pass
+    assert json.loads((final / "results.json").read_text()) == {"run": "first"}
+    assert _leftovers(tmp_path) == []  # the lock file goes with the set's writer
+
+
+def test_a_lock_is_free_again_once_its_holder_is_gone(tmp_path):
+    from uavflight.outputs import output_lock
+
+    with output_lock(tmp_path / "x", "-o"):
+        assert (tmp_path / ".x.lock").exists()
+    with output_lock(tmp_path / "x", "-o"):
+        pass
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("given", ["", " "])
+def test_an_empty_output_is_refused_not_taken_for_the_current_directory(tmp_path, given):
+    with pytest.raises(UavflightError, match="must not be empty"), output_set(given):
+        pass
+    with pytest.raises(UavflightError, match="must not be empty"):
+        check_writable_file(given, "-o")
+    with pytest.raises(UavflightError, match="must not be empty"):
+        check_writable_dir(given, "-o")
+
+
+def test_a_special_file_is_never_taken_for_a_file_to_replace(tmp_path):
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(UavflightError, match=r"fifo is not a regular file \(a FIFO\)"):
+        check_writable_file(tmp_path / "fifo", "-o")
+    with pytest.raises(UavflightError, match=r"is not a regular file \(a character device\)"):
+        check_writable_file("/dev/null", "-o")
+
+
+def test_a_set_file_of_another_kind_in_the_sets_place_is_not_replaced(tmp_path):
+    final = tmp_path / "out"
+    final.mkdir()
+    os.mkfifo(final / "results.json")
+    with pytest.raises(UavflightError, match=r"holds 'results\.json', which is not a regular file"), output_set(final):
+        pass
+    assert (final / "results.json").exists()
+
+
+class _SignalInDel:
+    """Sends this process SIGTERM from its ``__del__``, where Python drops what a handler raises."""
+
+    def __del__(self):
+        import signal
+
+        os.kill(os.getpid(), signal.SIGTERM)
+        for _ in range(10_000):  # the handler runs between these bytecodes, inside __del__
+            pass
+
+
+def test_a_signal_whose_exception_python_dropped_still_stops_the_set(tmp_path, monkeypatch):
+    """Issue: a SIGTERM arriving in a __del__ or a weakref callback was printed as "Exception ignored"
+    and dropped; the run then finished and wrote a new set."""
+    import sys
+
+    from uavflight.parallel import terminate_as_interrupt
+
+    dropped = []
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: dropped.append(u.exc_type))
+    final = tmp_path / "out"
+    with output_set(final) as s:
+        _write_set(s.path, "first")
+    with pytest.raises(TerminatedError), terminate_as_interrupt(), output_set(final) as s:
+        _write_set(s.path, "second")
+        _SignalInDel()  # collected at once: the signal's exception is dropped
+    assert dropped == [TerminatedError]  # Python's "Exception ignored": the handler's raise went nowhere
+    assert json.loads((final / "results.json").read_text()) == {"run": "first"}
+    assert _leftovers(tmp_path) == []

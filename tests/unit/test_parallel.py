@@ -79,3 +79,42 @@ def test_a_pools_workers_import_its_preload_before_their_first_task(tmp_path):
         got = [o.value for o in run_tasks(pool, [(0, imported, ("colorsys",)), (1, die_the_first_time, (str(marker),)),
                                                   (2, imported, ("colorsys",))])]
     assert got == [True, "flown on the second worker", True]
+
+
+def test_a_pool_starts_no_more_workers_than_tasks_wait():
+    """Issue: -j N started N workers up front, so sweep -j 10000 forked until the machine stopped it."""
+    with LocalPool(64, prestart=0) as pool:
+        assert pool._pool == []
+        results = sorted(o.value for o in run_tasks(pool, [(i, square, (i,)) for i in range(3)]))
+        assert results == [0, 1, 4] and len(pool._pool) <= 3
+
+
+def test_absurd_worker_counts_are_refused():
+    from uavflight.parallel import check_workers, max_workers
+
+    assert check_workers(None, "-j") is None and check_workers(2, "-j") == 2
+    with pytest.raises(UavflightError, match=r"^-j/--jobs: at most \d+ local worker processes on this machine"):
+        check_workers(10_000, "-j/--jobs")
+    with pytest.raises(UavflightError, match="must be at least 1, got 0"):
+        check_workers(0, "-j")
+    assert max_workers() >= 16
+
+
+@pytest.mark.parametrize(("address", "needle"), [
+    ("", "the address is empty"), ("  ", "the address is empty"), ("garbage", "is not a Dask scheduler's address"),
+    ("udp://host:8786", "is not a Dask scheduler's address"), ("tcp://host:99999", "is not a Dask"),
+    ("tcp://host", "is not a Dask"), ("tcp://-x:1", "is not a Dask"),
+])
+def test_malformed_scheduler_addresses_are_refused_without_connecting(address, needle):
+    from uavflight.parallel import dask_scheduler
+
+    with pytest.raises(UavflightError, match=f"^--scheduler: .*{needle}"), dask_scheduler(address):
+        pass
+
+
+def test_scheduler_addresses_dask_takes():
+    from uavflight.parallel import check_scheduler_address
+
+    for a in ("tcp://127.0.0.1:8786", "127.0.0.1:8786", "tls://sched.example.org:8786", "tcp://[::1]:8786",
+              "ws://h:1"):
+        assert check_scheduler_address(a) == a
