@@ -19,7 +19,7 @@ from . import __version__
 from . import units as u
 from .errors import UavflightError
 from .outputs import output_set
-from .parallel import terminate_as_interrupt
+from .parallel import default_workers, raise_if_stopped, terminate_as_interrupt
 from .progress import JobPlan, TerminalProgress
 
 log = logging.getLogger("uavflight")
@@ -144,12 +144,12 @@ def _flight_executor(args: argparse.Namespace):
     core); ``-j 1`` flies them one after another in this process."""
     import contextlib
 
-    from .parallel import LocalPool, default_workers
+    from .parallel import LocalPool, check_workers, default_workers
 
-    jobs = getattr(args, "jobs", None)
-    if jobs is not None and jobs < 1:
-        raise UavflightError(f"--jobs: must be at least 1, got {jobs}")
+    jobs = check_workers(getattr(args, "jobs", None), "-j/--jobs")
     n = jobs if jobs is not None else default_workers()
+    # at most one worker per core started at once; more only while flights wait for one (the
+    # main job's independent flights are a dozen or so, whatever N)
     return contextlib.nullcontext(None) if n == 1 else LocalPool(n, preload=FLIGHT_MODULES)
 
 
@@ -170,45 +170,58 @@ def _identified(args: argparse.Namespace, out_root: Path):
 POLAR_PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
 
-def _write_polar_plot(ident, target: Path) -> None:
+def _write_polar_plot(ident, target: Path, option: str = "--polar-plot") -> None:
     """The identification's C_D against C_L² figure, written whole or not at all."""
+    import io
+
+    from .outputs import atomic_write_bytes
     from .plots import identified_polar
 
     p = ident.polar
     fig = identified_polar(ident.trims, p.cd0, p.k_induced, p.best_cd0, p.best_k_induced)
-    part = target.with_name(f".{target.stem}.part{target.suffix}")
+    buf = io.BytesIO()
+    fig.savefig(buf, format=target.suffix.lower().lstrip(".") or "png")
     try:
-        fig.savefig(part)
-        part.replace(target)
+        atomic_write_bytes(target, buf.getvalue())
     except OSError as exc:
-        part.unlink(missing_ok=True)
-        raise UavflightError(f"--polar-plot {target}: cannot write the figure: {exc.strerror}") from None
+        raise UavflightError(f"{option} {target}: cannot write the figure: {exc.strerror or exc}") from None
 
 
 def cmd_identify(args: argparse.Namespace) -> int:
+    import contextlib
     import math
     import tempfile
 
     from .identify import identify
+    from .outputs import atomic_write_text, check_writable_dir, check_writable_file, output_lock
 
-    plot_to = Path(args.polar_plot) if args.polar_plot else None
-    if plot_to is not None and plot_to.suffix.lower() not in POLAR_PLOT_SUFFIXES:
-        raise UavflightError(f"--polar-plot {plot_to}: the figure's format is named by its suffix, got "
-                             f"{plot_to.suffix or 'none'!r}; use one of {', '.join(POLAR_PLOT_SUFFIXES)}")
+    # every output checked before anything is flown
+    plot_to = Path(args.polar_plot) if args.polar_plot is not None else None
+    if plot_to is not None:
+        if plot_to.suffix.lower() not in POLAR_PLOT_SUFFIXES:
+            raise UavflightError(f"--polar-plot {plot_to}: the figure's format is named by its suffix, got "
+                                 f"{plot_to.suffix or 'none'!r}; use one of {', '.join(POLAR_PLOT_SUFFIXES)}")
+        check_writable_file(plot_to, "--polar-plot")
+    spec_to = Path(args.output) if args.output is not None else None
+    if spec_to is not None:
+        check_writable_file(spec_to, "-o/--output")
+        if plot_to is not None and spec_to.absolute() == plot_to.absolute():
+            raise UavflightError(f"-o/--output and --polar-plot: both are {spec_to}; give each its own file")
+    if args.work is not None:
+        check_writable_dir(args.work, "--work")
     with tempfile.TemporaryDirectory(prefix="uavflight-identify-") as tmp:
-        work = Path(args.work) if args.work else Path(tmp)
-        ident, _ = identify(args.model, work, args.jsbsim_root, fly_stall=not args.no_stall)
+        work = Path(args.work) if args.work is not None else Path(tmp)
+        # a second identify into the same --work would replace the wrapper this one flies
+        with output_lock(work, "--work") if args.work is not None else contextlib.nullcontext():
+            ident, _ = identify(args.model, work, args.jsbsim_root, fly_stall=not args.no_stall)
+    raise_if_stopped()
     if plot_to is not None:
         _write_polar_plot(ident, plot_to)
-    if args.output:
-        target = Path(args.output)
-        part = target.with_name(f".{target.name}.part")
+    if spec_to is not None:
         try:
-            part.write_text(ident.spec_yaml, encoding="utf-8")
-            part.replace(target)  # all or nothing
+            atomic_write_text(spec_to, ident.spec_yaml)  # all or nothing
         except OSError as exc:
-            part.unlink(missing_ok=True)
-            raise UavflightError(f"-o {target}: cannot write the spec: {exc.strerror}") from None
+            raise UavflightError(f"-o/--output {spec_to}: cannot write the spec: {exc.strerror or exc}") from None
     doc = ident.to_json()
     if args.json:
         print(dumps(doc))
@@ -699,10 +712,10 @@ def cmd_test(args: argparse.Namespace) -> int:
 
     from .flighttest import collect_scripts, format_outcome, junit_xml, load_script, run_scripts
     from .outputs import atomic_write_text, check_writable_dir, check_writable_file
+    from .parallel import check_workers
     from .report import write_script_results
 
-    if args.jobs is not None and args.jobs < 1:
-        raise UavflightError(f"-j/--jobs: must be at least 1, got {args.jobs}")
+    check_workers(args.jobs, "-j/--jobs")
     if args.junit:  # refused now, not after every script has flown
         check_writable_file(args.junit, "--junit")
     if args.output:
@@ -803,44 +816,90 @@ def _duration(s: float) -> str:
     return f"{s / 3600:.1f} h"
 
 
-def _sweep_executor(args: argparse.Namespace):
-    from .parallel import LocalPool, dask_scheduler, local_cluster
+def _sweep_executor(args: argparse.Namespace, designs: int):
+    """Where the sweep's ``designs`` fly: ``--scheduler``, ``--local-cluster N`` or ``-j N`` local
+    workers (default one per core), never more workers than designs; every option checked here,
+    before anything is flown."""
+    from .parallel import LocalPool, check_scheduler_address, check_workers, dask_scheduler, local_cluster
 
-    if args.scheduler and args.local_cluster:
+    if args.scheduler is not None and args.local_cluster is not None:
         raise UavflightError("--scheduler and --local-cluster: give one of them, not both")
-    if args.scheduler:
-        return dask_scheduler(args.scheduler)
+    if args.jobs is not None and (args.scheduler is not None or args.local_cluster is not None):
+        which = "--scheduler" if args.scheduler is not None else "--local-cluster"
+        raise UavflightError(f"-j/--jobs: local worker processes, not used with {which} (whose workers fly the "
+                             "designs); give one of them")
+    if args.scheduler is not None:
+        address = check_scheduler_address(args.scheduler)
+        return lambda: dask_scheduler(address)
     if args.local_cluster is not None:
-        return local_cluster(args.local_cluster)
-    if args.jobs is not None and args.jobs < 1:
-        raise UavflightError(f"--jobs: must be at least 1, got {args.jobs}")
-    return LocalPool(args.jobs, preload=FLIGHT_MODULES)
+        n = check_workers(args.local_cluster, "--local-cluster")
+        return lambda: local_cluster(min(n, max(designs, 1)))
+    jobs = check_workers(args.jobs, "-j/--jobs")
+    # workers start as designs wait for them (an all-invalid sweep starts none)
+    return lambda: LocalPool(min(jobs or default_workers(), max(designs, 1)), preload=FLIGHT_MODULES, prestart=0)
+
+
+#: What a sweep's output set holds besides the figures and ``designs.csv``, and its journal
+SWEEP_FILES = ("designs.jsonl", "index.html")
+
+
+def _empty_file(path: Path) -> bool:
+    try:
+        return path.stat().st_size == 0
+    except OSError:
+        return False
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    import contextlib
+
+    from .outputs import check_writable_dir
     from .sweep import load_sweep, run_sweep
     from .sweep.report import best_rows, write_report
+    from .sweep.run import JOURNAL, write_records
 
     sweep = load_sweep(args.sweep)
-    out = Path(args.output or f"uavflight-out/sweep-{sweep.name}")
+    out = check_writable_dir(args.output if args.output is not None else f"uavflight-out/sweep-{sweep.name}",
+                             "-o/--output")
+    executor = _sweep_executor(args, len(sweep.points()))
     progress = SweepProgress(enabled=not args.quiet and sys.stderr.isatty())
+    # the set (designs.jsonl, designs.csv, index.html, figures) is written whole beside DIR and
+    # renamed into place at the end; the records stream into DIR's journal meanwhile, which an
+    # interrupted sweep leaves for --resume beside the previous set, untouched
+    existed = out.exists()
     try:
-        with _sweep_executor(args) as executor:
-            table = run_sweep(sweep, executor, out, resume=args.resume, on_record=progress)
-    finally:
-        progress.close()
-    written = write_report(table, out)
+        with output_set(out, files=(*SWEEP_FILES, JOURNAL)) as outputs:
+            try:
+                with executor() as ex:
+                    table = run_sweep(sweep, ex, None, resume=args.resume, on_record=progress,
+                                      journal=out / JOURNAL, resume_from=(out / "designs.jsonl", out / JOURNAL))
+            finally:
+                progress.close()
+            write_records(outputs.path / "designs.jsonl", table.records)
+            written = write_report(table, outputs.path)
+    except BaseException:
+        if not existed:  # the journal's directory, made for this sweep: removed if nothing is in it
+            with contextlib.suppress(OSError):
+                if _empty_file(out / JOURNAL):  # no record in it: nothing to resume from
+                    (out / JOURNAL).unlink()
+                out.rmdir()  # only if empty
+        raise
+    written = {name: out / path.relative_to(outputs.path) for name, path in written.items()}
     counts = table.counts()
+    none_flew = table.flown_ok == 0
     if args.json:
         print(dumps({"sweep": sweep.source, "output": str(out), "designs": len(table.records), "statuses": counts,
-                     "passed": table.passed, "written": sorted(str(p) for p in [out / "designs.jsonl",
-                                                                                 *written.values()]),
+                     "flown_ok": table.flown_ok, "passed": table.passed,
+                     "written": sorted(str(p) for p in [out / "designs.jsonl", *written.values()]),
                      "best": {f: (None if (r := table.best(f)) is None else
                                   {"index": r.index, "inputs": dict(r.inputs), "value": r.value(f)})
                               for f in sweep.figures}}))
     else:
         print(f"sweep {sweep.name}: {len(table.records)} designs: "
               + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())))
+        if none_flew:
+            print(f"  FAIL no design flew: {_count(len(table.records), 'design')}, none of them ok (see each one's "
+                  f"message in {out / 'designs.csv'})")
         for label, value, design, inputs in best_rows(table):
             print(f"  best {label}: {value} ({design}: {inputs})" if design else f"  best {label}: {value}")
         failed_checks = [r for r in table.records if r.checks_passed is False]
@@ -1086,6 +1145,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         with terminate_as_interrupt():  # SIGTERM: clean up (workers, partial outputs) as for Ctrl-C
             status = int(args.func(args))
+            raise_if_stopped()  # a signal whose exception was dropped still ends the run as stopped
         sys.stdout.flush()  # a closed pipe is met here, not at the interpreter's exit
         return status
     except BrokenPipeError:

@@ -5,6 +5,7 @@ The flown script is the bundled sentinel climb-cruise-glide-stall (about 3 s of 
 """
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -182,3 +183,23 @@ def test_sigterm_while_a_report_is_written_leaves_the_previous_set(tmp_path):
     assert f"nothing written to {out} (the previous outputs there are as they were)" in err
     assert {p.name: p.stat().st_mtime_ns for p in out.iterdir()} == before
     assert _leftovers(tmp_path) == []
+
+
+def test_a_sweep_on_a_full_disk_says_so_and_leaves_nothing(small_disk, tmp_path):
+    """Issue: a full disk flew every design, then died in the final rewrite with a traceback."""
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(yaml.safe_dump({"base": str(ROOT / "aircraft" / "electric.yaml"), "figures": ["stall_speed_mps"],
+                                     "vary": {"mass.payload_kg": [-1.0, -2.0]}}))  # invalid: nothing to fly
+    fd = os.open(small_disk / "filler", os.O_WRONLY | os.O_CREAT)
+    try:
+        while os.write(fd, b"\0" * 4096):  # until the disk is full
+            pass
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+    out = small_disk / "out"
+    r = uavflight("sweep", str(sweep), "-o", str(out), "-q")
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert f"-o/--output: nothing written to {out}" in r.stderr and "no space left on the disk" in r.stderr
+    assert sorted(p.name for p in small_disk.iterdir()) == ["filler"]

@@ -187,3 +187,39 @@ def test_sigterm_stops_the_workers_and_resume_completes_the_same_sweep(tmp_path,
     assert main(["sweep", str(path), "-o", str(whole), "-q", "-j", "2"]) == 0
     capsys.readouterr()
     assert _same(jsonl) == _same(whole / "designs.jsonl")
+
+
+@pytest.mark.skipif(not Path("/proc").exists(), reason="needs /proc")
+def test_sigterm_part_way_leaves_the_previous_set_as_it_was_and_resume_ends_it(tmp_path):
+    """Issue: after SIGTERM part way, designs.jsonl held the new sweep's records while designs.csv,
+    index.html and the figures were the previous sweep's. Now the set is the previous one, byte for
+    byte, and the records flown so far are in the journal beside it, which --resume reads."""
+    out = tmp_path / "o"
+    first = write_sweep(tmp_path, vary={"drag.cd0": [0.03]}, figures=["stall_speed_mps"])
+    assert main(["sweep", str(first), "-o", str(out), "-q", "-j", "1"]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    second = write_sweep(tmp_path, vary={"drag.cd0": [0.025, 0.027, 0.029, 0.031]}, figures=["stall_speed_mps"])
+    proc = subprocess.Popen([sys.executable, "-m", "uavflight", "sweep", str(second), "-o", str(out), "-j", "1", "-q"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    journal = out / "designs.journal.jsonl"
+    try:
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and proc.poll() is None and not (
+                journal.exists() and journal.read_text().count("\n") >= 1):
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    err = proc.stderr.read().decode()
+    assert proc.returncode == 2 and "interrupted (stopped by signal SIGTERM)" in err and "Traceback" not in err, err
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.name != journal.name} == before
+    flown = journal.read_text().count("\n")
+    assert 1 <= flown < 4
+    assert not [p for p in tmp_path.iterdir() if ".partial-" in p.name or p.name.endswith(".lock")]
+    records = []
+    assert main(["sweep", str(second), "-o", str(out), "-q", "-j", "1", "--resume"]) == 0
+    records = [json.loads(x) for x in (out / "designs.jsonl").read_text().splitlines()]
+    assert len(records) == 4 and not journal.exists()
+    assert (out / "designs.csv").read_text().count("\n") == 5

@@ -218,3 +218,43 @@ def test_a_fifo_as_an_engine_file_is_refused_without_waiting(tmp_path):
     (model / "Engines" / "eng_io320.xml").unlink()
     os.mkfifo(model / "Engines" / "eng_io320.xml")
     _refused(["identify", str(model), "--no-stall"], "eng_io320.xml is not a regular file")
+
+
+# ----------------------------------------------------------------------------- identify's outputs
+
+
+@pytest.mark.parametrize(("option", "where", "needle"), [
+    ("-o", "fifo", "is not a regular file (a FIFO)"),
+    ("-o", ".", "is a directory; give a file name"),
+    ("-o", "file/x.yaml", "is not a directory, so"),
+    ("--work", "file", "is not a directory; give a directory"),
+    ("--polar-plot", "file/polar.png", "is not a directory, so"),
+    ("--polar-plot", "fifo.png", "is not a regular file"),
+])
+def test_identify_checks_its_outputs_before_flying(tmp_path, option, where, needle):
+    """Issue: a device node given as -o was replaced by YAML; -o . and -o FILE/x.yaml, and --work on
+    a non-directory, were tracebacks; --polar-plot was checked only after the flying. The model is
+    one that cannot be found: an output refused first is refused before anything else is done."""
+    (tmp_path / "file").write_text("mine")
+    os.mkfifo(tmp_path / "fifo")
+    os.mkfifo(tmp_path / "fifo.png")
+    target = tmp_path / where if where != "." else Path(".")
+    err = _refused(["identify", "no-such-model", option, str(target)], needle)
+    assert err.startswith(f"uavflight: error: {option}") and "no-such-model" not in err
+    assert (tmp_path / "file").read_text() == "mine" and (tmp_path / "fifo").exists()
+
+
+def test_identify_takes_an_output_whose_directory_is_still_to_be_made(tmp_path):
+    """A missing -o directory is made at the end (after the flying), not refused before it."""
+    err = _refused(["identify", "no-such-model", "-o", str(tmp_path / "new" / "spec.yaml"),
+                    "--polar-plot", str(tmp_path / "new" / "polar.svg")], "model 'no-such-model'")
+    assert "-o" not in err.split("model")[0] and not (tmp_path / "new").exists()
+
+
+def test_two_identifies_into_one_work_directory_are_refused(tmp_path):
+    from uavflight.outputs import output_lock
+
+    work = tmp_path / "w"
+    with output_lock(work, "--work"):
+        _refused(["identify", "c172p", "--work", str(work), "--no-stall"], "--work: another uavflight is writing")
+    assert not work.exists()

@@ -53,7 +53,7 @@ def test_formula_refuses(text, why):
 
 @pytest.mark.parametrize("text, values, why", [
     ("1 / (a.b - 2)", {"a.b": 2.0}, "cannot be evaluated"),
-    ("(-1) ** 0.5", {}, "not a finite number"),
+    ("(-1) ** 0.5", {}, "gives the complex number"),
     ("10.0 ** 400", {}, "cannot be evaluated"),
     ("a.c + 1", {"a.b": 1.0}, "reads a.c"),
 ])

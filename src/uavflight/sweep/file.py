@@ -208,14 +208,26 @@ def _values(c: Checker, raw: Any, path: str) -> tuple[float, ...] | None:
         stop = c.number(raw, path, "stop")
         num = raw.get("num")
         if "num" in raw and (isinstance(num, bool) or not isinstance(num, int) or not 1 <= num <= MAX_DESIGNS):
-            c.add(f"{path}.num", f"must be a whole number from 1 to {MAX_DESIGNS}, got {fmt(num)}")
+            # an integer of more digits than a float holds is read as an infinity (uavflight.yamlfile)
+            shown = "a number beyond a float's range (or over 308 digits)" if isinstance(num, float) and \
+                math.isinf(num) else fmt(num)
+            c.add(f"{path}.num", f"must be a whole number from 1 to {MAX_DESIGNS}, got {shown}")
             return None
         if start is None or stop is None or num is None:
             return None
-        return tuple(float(x) for x in np.linspace(start, stop, num))
+        with np.errstate(over="ignore", invalid="ignore"):
+            values = tuple(float(x) for x in np.linspace(start, stop, num))
+        if not all(math.isfinite(x) for x in values):
+            c.add(path, f"from {start:g} to {stop:g} the steps are beyond a float's range (not finite); give a "
+                  "narrower range")
+            return None
+        return values
     if isinstance(raw, list):
         if not raw:
             c.add(path, "must list at least one value, got an empty list")
+            return None
+        if len(raw) > MAX_DESIGNS:
+            c.add(path, f"lists {len(raw):,} values, more than the {MAX_DESIGNS:,} designs a sweep may have")
             return None
         out = [c.value(v, f"{path}[{i}]") for i, v in enumerate(raw)]
         return None if any(v is None for v in out) else tuple(out)  # type: ignore[arg-type]
@@ -366,6 +378,8 @@ def parse_sweep(raw: Any, source: str, base_dir: Path) -> Sweep:
     if design == "zip" and len({len(a.values) for a in axes}) > 1:
         c.add("vary", "design: zip pairs the i-th values of every key: each needs as many values, got "
               + ", ".join(f"{a.key} {len(a.values)}" for a in axes))
+    if design == "zip" and axes and max(len(a.values) for a in axes) > MAX_DESIGNS:
+        c.add("vary", f"a zip of {max(len(a.values) for a in axes):,} designs is more than {MAX_DESIGNS:,}")
     if design == "grid" and axes and math.prod(len(a.values) for a in axes) > MAX_DESIGNS:
         c.add("vary", f"a grid of {math.prod(len(a.values) for a in axes):,} designs is more than {MAX_DESIGNS:,}")
     figures = _figures(c, m.get("figures", "quick"))

@@ -81,6 +81,14 @@ def names(tree: ast.Expression) -> set[str]:
     return out
 
 
+def _real(x: float | complex) -> float:
+    """``x`` when it is real: Python's ``(-4) ** 0.5`` is a complex number, which no spec value is,
+    and which ``abs`` would make real again."""
+    if isinstance(x, complex):
+        raise FormulaError(f"gives the complex number {x:g} on the way (a negative number to a fractional power)")
+    return x
+
+
 def evaluate(tree: ast.Expression, values: Mapping[str, float]) -> float:
     """The formula's value with each key path from ``values``."""
 
@@ -90,7 +98,7 @@ def evaluate(tree: ast.Expression, values: Mapping[str, float]) -> float:
         if isinstance(node, ast.Constant):
             return float(node.value)
         if isinstance(node, ast.BinOp):
-            return _BINARY[type(node.op)](ev(node.left), ev(node.right))
+            return _real(_BINARY[type(node.op)](ev(node.left), ev(node.right)))
         if isinstance(node, ast.UnaryOp):
             return _UNARY[type(node.op)](ev(node.operand))
         if isinstance(node, ast.Call):

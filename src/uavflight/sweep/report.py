@@ -179,7 +179,8 @@ def _table(head: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 def render_html(table: SweepTable, images: Sequence[Path]) -> str:
     sw = table.sweep
     counts = ", ".join(f"{n} {s}" for s, n in sorted(table.counts().items()))
-    verdict = "every check passed" if table.passed else "some designs failed a check or were lost"
+    verdict = ("no design flew" if table.flown_ok == 0 else
+               "every check passed" if table.passed else "some designs failed a check or were lost")
     design_rows = []
     for r in table.records:
         figs = [_num(r.value(f) * _display(f)[0]) for f in sw.figures]

@@ -2,9 +2,13 @@
 
 A design's task carries its spec as data (not a path): the worker that flies it, on this machine
 or another, writes the JSBSim files into a temporary directory of its own, so a cluster needs no
-shared disk. Records stream into ``designs.jsonl`` as they finish (one JSON line each, flushed),
-so an interrupted sweep loses nothing: ``resume=True`` skips every design already recorded, by
-its identity (a hash of its inputs, its whole spec and how it is flown and judged).
+shared disk. The designs stream: each is made and validated as the workers need the next one (a
+grid of 100,000 designs starts flying at once, not after validating them all), and its record is
+appended to the journal (``designs.journal.jsonl``, one JSON line each, flushed) as it finishes,
+so an interrupted sweep loses nothing: ``resume=True`` skips every design already recorded (in
+the previous ``designs.jsonl`` or the journal), by its identity (a hash of its inputs, its whole
+spec and how it is flown and judged). ``designs.jsonl`` itself is only ever written whole, with
+the rest of the sweep's set.
 """
 
 from __future__ import annotations
@@ -13,9 +17,10 @@ import contextlib
 import json
 import math
 import os
+import stat
 import tempfile
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -138,9 +143,16 @@ class SweepTable:
         return (max if kind.larger_is_better else min)(flown, key=lambda r: r.value(figure))
 
     @property
+    def flown_ok(self) -> int:
+        """How many designs flew (status ``ok``)."""
+        return sum(r.status == "ok" for r in self.records)
+
+    @property
     def passed(self) -> bool:
-        """No design lost or in error, and no check failed (invalid designs are rows, not failures)."""
-        return all(r.status not in ("error", "failed") and r.checks_passed is not False for r in self.records)
+        """At least one design flew, no design was lost or in error, and no check failed (invalid
+        designs are rows, not failures, unless no design at all flew)."""
+        return self.flown_ok > 0 and all(r.status not in ("error", "failed") and r.checks_passed is not False
+                                         for r in self.records)
 
     def to_csv(self) -> str:
         import csv
@@ -233,39 +245,70 @@ def fly_design(task: DesignTask) -> DesignRecord:
                         time.perf_counter() - t0)
 
 
-def designs(sweep: Sweep) -> list[DesignTask | DesignRecord]:
-    """Every design of the sweep: a task to fly, or (invalid) its record with the field problems."""
-    out: list[DesignTask | DesignRecord] = []
+def iter_designs(sweep: Sweep, kept: Mapping[str, DesignRecord] | None = None
+                 ) -> Iterator[DesignTask | DesignRecord]:
+    """Every design of the sweep in order, each made when it is asked for: a task to fly, or
+    (invalid) its record with the field problems; a design whose identity is in ``kept`` is that
+    record, not validated again."""
+    kept = kept or {}
     for i, point in enumerate(sweep.points()):
         try:
             inputs, raw = sweep.design_spec(point)
         except formula.FormulaError as exc:
-            out.append(DesignRecord(i, design_id(point, sweep.record_context()), point, "invalid",
-                                    "a derived key cannot be computed", (str(exc),), {f: None for f in sweep.figures}))
+            did = design_id(point, sweep.record_context())
+            yield kept.get(did) or DesignRecord(i, did, point, "invalid", "a derived key cannot be computed",
+                                                (str(exc),), {f: None for f in sweep.figures})
             continue
         did = design_id(inputs, sweep.record_context(raw))
+        if did in kept:
+            yield kept[did]
+            continue
         try:
             parse_spec(raw, f"design {i}")
         except SpecError as exc:
-            out.append(DesignRecord(i, did, inputs, "invalid", "the design is not a valid spec", tuple(exc.problems),
-                                    {f: None for f in sweep.figures}))
+            yield DesignRecord(i, did, inputs, "invalid", "the design is not a valid spec", tuple(exc.problems),
+                               {f: None for f in sweep.figures})
             continue
-        out.append(DesignTask(i, did, inputs, raw, sweep.figures, sweep.checks, sweep.cruise_altitude_m, sweep.legs))
-    return out
+        yield DesignTask(i, did, inputs, raw, sweep.figures, sweep.checks, sweep.cruise_altitude_m, sweep.legs)
+
+
+def designs(sweep: Sweep) -> list[DesignTask | DesignRecord]:
+    """Every design of the sweep: a task to fly, or (invalid) its record with the field problems."""
+    return list(iter_designs(sweep))
 
 
 # ------------------------------------------------------------------------------ the sweep
 
 
 def read_records(path: Path) -> dict[str, DesignRecord]:
-    """The records of a ``designs.jsonl`` by design identity (the last line of each; a torn last line ignored)."""
+    """The records of a ``designs.jsonl`` by design identity (the last line of each). A line that is
+    not a record (torn by an interrupted write, not UTF-8, not JSON, not a design's) is left out, so
+    that its design is flown again; a path that is not a regular file is refused."""
+    from ..errors import UavflightError
+
     out: dict[str, DesignRecord] = {}
-    if not path.exists():
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
         return out
-    for line in path.read_text(encoding="utf-8").splitlines():
+    except OSError as exc:
+        raise UavflightError(f"--resume: {path} cannot be read: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise UavflightError(f"--resume: {path} is not a regular file; a sweep's records are a file of JSON lines "
+                             "(remove it, or sweep without --resume)")
+    try:
+        # O_NONBLOCK: should it have become a FIFO since the stat, opening it does not wait
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as fh:
+            lines = fh.read().splitlines()
+    except OSError as exc:
+        raise UavflightError(f"--resume: {path} cannot be read: {exc.strerror or exc}") from None
+    for line in lines:
         try:
-            r = DesignRecord.from_json(json.loads(line))
-        except (ValueError, KeyError, TypeError):
+            r = DesignRecord.from_json(json.loads(line.decode("utf-8")))
+            if r.status not in STATUSES or not all(isinstance(v, int | float) for v in r.inputs.values()):
+                continue
+        except (ValueError, KeyError, TypeError, AttributeError):
             continue
         out[r.id] = r
     return out
@@ -283,33 +326,50 @@ def _as_executor(executor: Any) -> Any:
 OnRecord = Callable[[DesignRecord, int, int], None]  # (record, designs done, of how many)
 
 
+#: The file a sweep's records stream into as they finish, beside its output set
+#: (:func:`run_sweep`); an interrupted sweep leaves it for ``--resume``.
+JOURNAL = "designs.journal.jsonl"
+
+
 def run_sweep(sweep: Sweep, executor: Any = None, out_dir: str | Path | None = None, resume: bool = False,
-              on_record: OnRecord | None = None) -> SweepTable:
+              on_record: OnRecord | None = None, *, journal: str | Path | None = None,
+              resume_from: Sequence[str | Path] = ()) -> SweepTable:
     """Fly every design of ``sweep`` on ``executor`` and return the table, in design order.
 
     ``executor``: a :class:`uavflight.parallel.LocalPool` or :class:`~uavflight.parallel.DaskExecutor`
     (or a ``dask.distributed.Client``); None: a local pool of one worker per core, closed at the end.
-    ``out_dir``: where ``designs.jsonl`` streams (None: nowhere); ``resume``: keep the designs it
-    already holds (by identity) and fly only the others.
+    ``journal``: the file each record is appended to as it finishes (None: nowhere);
+    ``resume``: keep the designs the files ``resume_from`` hold (by identity; the later file's
+    record of a design wins) and fly only the others. ``out_dir``: shorthand for a journal of
+    :data:`JOURNAL` there, resumed from ``out_dir/designs.jsonl`` and it, ``designs.jsonl``
+    written there whole at the end and the journal then removed.
     """
-    from ..parallel import LocalPool, run_tasks
+    from ..parallel import LocalPool, raise_if_stopped, run_tasks
 
-    all_designs = designs(sweep)
-    total = len(all_designs)
-    jsonl = Path(out_dir) / "designs.jsonl" if out_dir is not None else None
+    final = None
+    if out_dir is not None:
+        final = Path(out_dir) / "designs.jsonl"
+        journal = journal if journal is not None else Path(out_dir) / JOURNAL
+        resume_from = tuple(resume_from) or (final, journal)
+    total = len(sweep.points())
     kept: dict[str, DesignRecord] = {}
-    if jsonl is not None:
-        jsonl.parent.mkdir(parents=True, exist_ok=True)
-        if resume:
-            ids = {d.id for d in all_designs}
-            kept = {k: r for k, r in read_records(jsonl).items() if k in ids and r.status not in REDONE_ON_RESUME}
-        # the file starts again from what is kept: one line per design, whatever the previous run left
-        _rewrite(jsonl, sorted(kept.values(), key=lambda r: r.index))
-    records: dict[str, DesignRecord] = dict(kept)
-    stream = jsonl.open("a", encoding="utf-8") if jsonl is not None else None
+    if resume:
+        for path in resume_from:
+            kept.update({k: r for k, r in read_records(Path(path)).items() if r.status not in REDONE_ON_RESUME})
+    stream = None
+    if journal is not None:
+        journal = Path(journal)
+        journal.parent.mkdir(parents=True, exist_ok=True)
+        # the journal starts again from what is kept: whatever the previous run left is in it
+        _rewrite(journal, sorted(kept.values(), key=lambda r: r.index))
+        stream = journal.open("a", encoding="utf-8")
+    records: dict[str, DesignRecord] = {}
 
-    def record(r: DesignRecord) -> None:
+    def record(r: DesignRecord, new: bool = True) -> None:
+        raise_if_stopped()  # no record is written after a signal, even one whose exception was dropped
         records[r.id] = r
+        if not new:  # a kept record: in the journal already, and not flown now
+            return
         if stream is not None:
             stream.write(json.dumps(r.to_json()) + "\n")
             stream.flush()
@@ -317,40 +377,53 @@ def run_sweep(sweep: Sweep, executor: Any = None, out_dir: str | Path | None = N
         if on_record is not None:
             on_record(r, len(records), total)
 
-    to_fly = []
-    for d in all_designs:
-        if d.id in records:
-            continue
-        if isinstance(d, DesignRecord):
-            record(d)
-        else:
-            to_fly.append(d)
     own = None
+    flying: dict[str, DesignTask] = {}
     try:
-        if to_fly:
-            ex = _as_executor(executor)
-            if ex is None:
-                ex = own = LocalPool(min(len(to_fly), _default_workers()), preload=("uavflight.mission",))
-            by_id = {t.id: t for t in to_fly}
-            for outcome in run_tasks(ex, ((t.id, fly_design, (t,)) for t in to_fly)):
-                t = by_id[outcome.key]
-                if outcome.ok:
-                    r: DesignRecord = outcome.value
-                    record(DesignRecord(r.index, r.id, r.inputs, r.status, r.message, r.problems, r.figures,
-                                        r.checks, r.wall_s, outcome.attempts))
-                else:
-                    record(DesignRecord(t.index, t.id, t.inputs, "failed" if outcome.lost else "error",
-                                        outcome.error, (), {f: None for f in t.figures}, (), outcome.wall_s,
-                                        outcome.attempts))
+        ex = _as_executor(executor)
+        if ex is None:
+            ex = own = LocalPool(min(total, _default_workers()), preload=("uavflight.mission",), prestart=0)
+        window = 2 * max(getattr(ex, "workers", 1), 1)  # designs made ahead of the workers
+
+        def tasks() -> Iterator[tuple[str, Callable[..., Any], tuple] | None]:
+            for d in iter_designs(sweep, kept):
+                if isinstance(d, DesignRecord):
+                    record(d, new=d.id not in kept)
+                    continue
+                while ex.pending >= window:
+                    yield None
+                flying[d.id] = d
+                yield d.id, fly_design, (d,)
+
+        for outcome in run_tasks(ex, tasks()):
+            t = flying.pop(outcome.key)
+            if outcome.ok:
+                r: DesignRecord = outcome.value
+                record(DesignRecord(r.index, r.id, r.inputs, r.status, r.message, r.problems, r.figures,
+                                    r.checks, r.wall_s, outcome.attempts))
+            else:
+                record(DesignRecord(t.index, t.id, t.inputs, "failed" if outcome.lost else "error",
+                                    outcome.error, (), {f: None for f in t.figures}, (), outcome.wall_s,
+                                    outcome.attempts))
     finally:
         if own is not None:
             own.close()
         if stream is not None:
             stream.close()
     ordered = tuple(sorted(records.values(), key=lambda r: r.index))
-    if jsonl is not None:
-        _rewrite(jsonl, ordered)
+    if final is not None:
+        write_records(final, ordered)
+        if journal is not None:
+            with contextlib.suppress(FileNotFoundError):
+                journal.unlink()
     return SweepTable(sweep, ordered)
+
+
+def write_records(path: str | Path, records: Sequence[DesignRecord]) -> Path:
+    """``designs.jsonl`` with exactly these records, written whole (one rename)."""
+    from ..outputs import atomic_write_text
+
+    return atomic_write_text(path, "".join(json.dumps(r.to_json()) + "\n" for r in records))
 
 
 def _default_workers() -> int:
@@ -360,18 +433,8 @@ def _default_workers() -> int:
 
 
 def _rewrite(path: Path, records: Sequence[DesignRecord]) -> None:
-    """``designs.jsonl`` with exactly these records, replaced in one rename."""
-    fd, tmp = tempfile.mkstemp(prefix=".designs-", suffix=".jsonl", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            for r in records:
-                f.write(json.dumps(r.to_json()) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    write_records(path, records)
 
 
-__all__ = ["STATUSES", "DesignRecord", "DesignTask", "SweepTable", "designs", "fly_design", "read_records",
-           "run_sweep"]
+__all__ = ["JOURNAL", "STATUSES", "DesignRecord", "DesignTask", "SweepTable", "designs", "fly_design",
+           "iter_designs", "read_records", "run_sweep", "write_records"]
