@@ -167,8 +167,10 @@ def terminate_as_interrupt() -> Iterator[None]:
         yield
         return
     outermost = signal.getsignal(signal.SIGTERM) is not _stop
+    previous_hook = sys.unraisablehook
     if outermost:
         _stopped_by = None
+        sys.unraisablehook = _quiet_stop_hook(previous_hook)
     previous = signal.signal(signal.SIGTERM, _stop)
     # SIGINT only where Python's own handler has it (not where it is ignored, in a worker)
     ours = signal.getsignal(signal.SIGINT) in (signal.default_int_handler, _stop)
@@ -181,6 +183,17 @@ def terminate_as_interrupt() -> Iterator[None]:
             signal.signal(signal.SIGINT, previous_int)
         if outermost:
             _stopped_by = None
+            sys.unraisablehook = previous_hook
+
+
+def _quiet_stop_hook(previous: Callable[[Any], None]) -> Callable[[Any], None]:
+    """``sys.unraisablehook`` that drops a stop (the handler's exception, raised where Python cannot
+    raise it: a ``__del__``, a gc or weakref callback), which :func:`raise_if_stopped` raises again
+    where it can; anything else goes to ``previous`` (Python's "Exception ignored" report)."""
+    def hook(unraisable: Any) -> None:
+        if not (isinstance(unraisable.exc_value, KeyboardInterrupt) and _stopped_by is not None):
+            previous(unraisable)
+    return hook
 
 
 def _worker_main(conn: Any, parent_pid: int, preload: Sequence[str] = ()) -> None:

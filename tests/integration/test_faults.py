@@ -203,3 +203,60 @@ def test_a_sweep_on_a_full_disk_says_so_and_leaves_nothing(small_disk, tmp_path)
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert f"-o/--output: nothing written to {out}" in r.stderr and "no space left on the disk" in r.stderr
     assert sorted(p.name for p in small_disk.iterdir()) == ["filler"]
+
+
+# a run whose garbage collector runs Python code often: a signal lands in a gc callback, where
+# what its handler raises is dropped ("Exception ignored"), as often as anywhere else
+_GC_HEAVY = ("import gc, sys\n"
+             "gc.callbacks.append(lambda phase, info: sum(range(200)))\n"
+             "gc.set_threshold(50, 5, 5)\n"
+             "from uavflight.cli import main\n"
+             "sys.exit(main(sys.argv[1:]))\n")
+
+
+def _signal_points(tmp_path: Path, signals: list[int], points: int) -> None:
+    import time
+
+    def sweep_file(payloads: list[float]) -> Path:
+        path = tmp_path / f"sweep{len(payloads)}.yaml"
+        path.write_text(yaml.safe_dump({"base": str(SENTINEL), "figures": ["stall_speed_mps"],
+                                        "vary": {"mass.payload_kg": payloads}}))  # invalid: nothing to fly
+        return path
+
+    out = tmp_path / "out"
+    assert uavflight("sweep", str(sweep_file([-1.0])), "-o", str(out), "-q").returncode == 1
+    previous = {p.name: p.read_bytes() for p in out.iterdir()}
+    second = sweep_file([-1.0, -2.0, -3.0])
+    t0 = time.monotonic()
+    assert uavflight("sweep", str(second), "-o", str(tmp_path / "timed"), "-q").returncode == 1
+    whole = time.monotonic() - t0
+    for i in range(points):
+        sig = signals[i % len(signals)]
+        run = subprocess.Popen([sys.executable, "-c", _GC_HEAVY, "sweep", str(second), "-o", str(out), "-q"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(whole * (0.15 + 0.8 * i / max(points - 1, 1)))
+        run.send_signal(sig)
+        _, err = run.communicate(timeout=120)
+        assert "Traceback" not in err and "Exception ignored" not in err.replace("Exception ignored in: <function",
+                                                                                   ""), err
+        now = {p.name: p.read_bytes() for p in out.iterdir()}
+        if run.returncode == 2:  # stopped: the previous set as it was
+            assert "uavflight: interrupted" in err, err
+            assert {k: v for k, v in now.items() if k != "designs.journal.jsonl"} == previous, (sig, whole, i)
+        else:  # finished before the signal came (or was killed by it on its way out): the new set, whole
+            assert run.returncode in (1, -sig), (run.returncode, err)
+            assert len(now["designs.jsonl"].splitlines()) == 3 and now["designs.csv"].count(b"\n") == 4
+            previous = now
+        assert not [p for p in tmp_path.iterdir() if ".partial-" in p.name or ".old-" in p.name
+                    or p.name.endswith(".lock")], list(tmp_path.iterdir())
+
+
+def test_sigterm_and_sigint_at_any_point_stop_the_run_or_let_it_finish_whole(tmp_path):
+    """Issue: a SIGTERM arriving while Python ran a weakref callback or a __del__ was printed as
+    "Exception ignored" and dropped; the run then finished, wrote a new set and exited 0."""
+    _signal_points(tmp_path, [signal.SIGTERM, signal.SIGINT], 6)
+
+
+@pytest.mark.slow
+def test_signals_at_many_points(tmp_path):
+    _signal_points(tmp_path, [signal.SIGTERM, signal.SIGINT], 40)

@@ -206,21 +206,20 @@ class _SignalInDel:
             pass
 
 
-def test_a_signal_whose_exception_python_dropped_still_stops_the_set(tmp_path, monkeypatch):
+def test_a_signal_whose_exception_python_dropped_still_stops_the_set(tmp_path, capsys):
     """Issue: a SIGTERM arriving in a __del__ or a weakref callback was printed as "Exception ignored"
     and dropped; the run then finished and wrote a new set."""
-    import sys
-
     from uavflight.parallel import terminate_as_interrupt
 
-    dropped = []
-    monkeypatch.setattr(sys, "unraisablehook", lambda u: dropped.append(u.exc_type))
     final = tmp_path / "out"
     with output_set(final) as s:
         _write_set(s.path, "first")
+    went_on = False
     with pytest.raises(TerminatedError), terminate_as_interrupt(), output_set(final) as s:
         _write_set(s.path, "second")
-        _SignalInDel()  # collected at once: the signal's exception is dropped
-    assert dropped == [TerminatedError]  # Python's "Exception ignored": the handler's raise went nowhere
+        _SignalInDel()  # collected at once: the signal's exception is dropped ...
+        went_on = True  # ... so the block goes on to its end
+    assert went_on
+    assert "Exception ignored" not in capsys.readouterr().err  # the stop is not reported as a stray error
     assert json.loads((final / "results.json").read_text()) == {"run": "first"}
     assert _leftovers(tmp_path) == []
