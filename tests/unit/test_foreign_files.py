@@ -258,3 +258,10 @@ def test_two_identifies_into_one_work_directory_are_refused(tmp_path):
     with output_lock(work, "--work"):
         _refused(["identify", "c172p", "--work", str(work), "--no-stall"], "--work: another uavflight is writing")
     assert not work.exists()
+
+
+def test_a_file_header_without_a_description(tmp_path):
+    """Found by the foreign-model property: a <fileheader> with no <description> was an AttributeError."""
+    model = _model(tmp_path)
+    _edit(model / "c172p.xml", "<description> Cessna C-172 </description>", "")
+    assert read_model(str(model)).description == "c172p"

@@ -228,3 +228,11 @@ def test_resume_with_no_record_file_in_its_place_is_refused(tmp_path, kind):
     _refused(["sweep", str(sweep_of(tmp_path)), "-o", str(out), "-q", "--resume"],
              "holds 'designs.jsonl', which is not a regular file")
     assert [p.name for p in out.iterdir()] == ["designs.jsonl"]
+
+
+@pytest.mark.parametrize("doc", [{"figures": [[], "stall_speed_mps"]},
+                                 {"checks": [{"figure": {"a": 1}, "at_least": 1}]}])
+def test_a_figure_that_is_no_name_is_a_problem_not_a_traceback(tmp_path, doc):
+    """Found by the sweep-file property: a list among the figures was a TypeError (unhashable)."""
+    status, _, err = _cli("sweep", str(sweep_of(tmp_path, **doc)), "-o", str(tmp_path / "out"))
+    assert status == 2 and "Traceback" not in err and "figure" in err, err

@@ -496,7 +496,7 @@ def read_model(model: str, root: str | Path | None = None) -> ForeignModel:
                                 "a control the autopilot cannot find")
     section_files(xml, jroot, doc)  # every other file it names found, and a name, now: not as the wrapper is written
     header = doc.find("fileheader")
-    desc = " ".join((header.findtext("description") if header is not None else "") .split()) or xml.stem
+    desc = " ".join((header.findtext("description", "") if header is not None else "").split()) or xml.stem
     return ForeignModel(
         name=xml.stem, xml_path=xml, root=jroot, wing_area_m2=area, span_m=span, chord_m=chord,
         htail_area_m2=ht_area, htail_arm_m=ht_arm, vtail_area_m2=vt_area, vtail_arm_m=vt_arm,

@@ -242,7 +242,7 @@ def _check(c: Checker, raw: Any, path: str) -> Check | None:
     given = [k for k in CRITERIA if k in m]
     c.keys(m, path, {"figure"}, set(CRITERIA))
     fig = m.get("figure")
-    if "figure" in m and fig not in FIGURES:
+    if "figure" in m and (not isinstance(fig, str) or fig not in FIGURES):
         c.add(f"{path}.figure", f"must be one of {', '.join(FIGURES)}, got {fmt(fig)}")
         fig = None
     if len(given) != 1:
@@ -411,7 +411,7 @@ def _figures(c: Checker, raw: Any) -> tuple[str, ...]:
     if raw == "full":
         return FULL
     if isinstance(raw, list) and raw:
-        bad = [f for f in raw if f not in FIGURES]
+        bad = [f for f in raw if not isinstance(f, str) or f not in FIGURES]
         if bad:
             c.add("figures", f"unknown figure {', '.join(map(fmt, bad))} (figures: {', '.join(FIGURES)})")
             return ()
