@@ -30,17 +30,35 @@ def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Col
     from .errors import SpecError
     from .yamlfile import read_text
 
+    # a YAML file named on the command line (``pytest x.yaml``) is meant as a script: when it is
+    # not one, it is a collection error saying why (as ``uavflight test x.yaml`` says), not pytest's
+    # "no collectors" (exit 4)
+    named = _named_on_command_line(file_path, parent.config)
     try:
         text = read_text(file_path)  # stat first: a FIFO named *.yaml does not block the collection
     except SpecError:
-        return None
-    if "aircraft" not in text and "segments" not in text:  # not a script: spare the import of JSBSim
+        return FlightTestFile.from_parent(parent, path=file_path) if named else None
+    if not named and "aircraft" not in text and "segments" not in text:  # not a script: spare the import of JSBSim
         return None
     from .flighttest import is_flight_test_script
 
-    if not is_flight_test_script(file_path):
+    if not named and not is_flight_test_script(file_path):
         return None
     return FlightTestFile.from_parent(parent, path=file_path)
+
+
+def _named_on_command_line(file_path: Path, config: pytest.Config) -> bool:
+    here = Path(str(config.invocation_params.dir))
+    for arg in config.args:
+        given = Path(str(arg).split("::", 1)[0])
+        if not given.is_absolute():
+            given = here / given
+        try:
+            if given.resolve() == file_path.resolve():
+                return True
+        except OSError:
+            continue
+    return False
 
 
 class CheckFailedError(Exception):

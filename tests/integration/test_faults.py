@@ -72,6 +72,16 @@ def test_a_bad_script_under_pytest_is_a_collection_error_naming_the_field(tmp_pa
     assert "ERROR collecting no-aircraft.yaml" in r.stdout and "aircraft: missing (required)" in r.stdout
 
 
+def test_a_yaml_file_named_to_pytest_that_is_no_script_says_why(tmp_path):
+    """Issue: ``pytest FILE`` on a file it did not take for a script exited 4, "no collectors",
+    where ``uavflight test FILE`` explains; a directory's other YAML files are still left alone."""
+    r = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-o", "addopts=", "-q",
+                        str(SENTINEL)], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert r.returncode == 2, r.stdout
+    assert "ERROR collecting" in r.stdout and "aircraft: missing (required)" in r.stdout
+    assert "no tests ran" not in r.stdout
+
+
 @pytest.mark.parametrize("where", ["a directory", "under a file"])
 def test_an_unwritable_junit_path_is_refused_before_flying(tmp_path, where):
     junit = tmp_path if where == "a directory" else tmp_path / "file" / "j.xml"

@@ -92,16 +92,29 @@ def test_a_derived_key_that_can_never_be_computed_fails_the_sweep(tmp_path, text
 @pytest.mark.parametrize(("vary", "design", "needle"), [
     ({"drag.cd0": {"start": -1e308, "stop": 1e308, "num": 3}}, "grid", "beyond a float's range"),
     ({"drag.cd0": {"start": 0.02, "stop": 0.03, "num": int("9" * 400)}}, "grid", "beyond a float's range (or over 308"),
-    ({"drag.cd0": [1] * (MAX_DESIGNS + 1), "wing.span_m": [3] * (MAX_DESIGNS + 1)}, "zip", "more than"),
 ])
 def test_ranges_no_sweep_can_fly_are_refused_with_the_file(tmp_path, vary, design, needle):
     """Issue: a linspace that overflowed to inf made every design invalid, exit 0; a 400-digit num
     was "got inf"; design: zip was not held to the design limit."""
     path = sweep_of(tmp_path, vary=vary, design=design)
-    path.write_text(yaml.safe_dump(yaml.safe_load(path.read_text()), default_flow_style=True, width=10**9))
     with pytest.raises(SpecError) as info:
         load_sweep(path)
     assert any(needle in p for p in info.value.problems), info.value.problems
+
+
+def test_a_zip_is_held_to_the_design_limit(tmp_path, monkeypatch):
+    """Issue: design: zip was not held to the design limit (a grid was): now no list of values may
+    be longer than the limit (a range's num is held to it already). The limit is made 10 here,
+    so that the file is small: a list of 100,001 numbers takes seconds to read."""
+    import uavflight.sweep.file as sweep_file
+
+    monkeypatch.setattr(sweep_file, "MAX_DESIGNS", 10)
+    vary = {"drag.cd0": {"start": 0.02, "stop": 0.03, "num": 10}, "wing.span_m": [3.0] * 10}
+    assert len(load_sweep(sweep_of(tmp_path, vary=vary, design="zip")).points()) == 10
+    vary = {"drag.cd0": [0.03] * 11, "wing.span_m": [3.0] * 11}
+    with pytest.raises(SpecError) as info:
+        load_sweep(sweep_of(tmp_path, vary=vary, design="zip"))
+    assert any("lists 11 values, more than the 10 designs" in p for p in info.value.problems), info.value.problems
 
 
 def test_designs_are_made_as_they_are_flown_not_all_first(tmp_path):

@@ -378,8 +378,6 @@ def parse_sweep(raw: Any, source: str, base_dir: Path) -> Sweep:
     if design == "zip" and len({len(a.values) for a in axes}) > 1:
         c.add("vary", "design: zip pairs the i-th values of every key: each needs as many values, got "
               + ", ".join(f"{a.key} {len(a.values)}" for a in axes))
-    if design == "zip" and axes and max(len(a.values) for a in axes) > MAX_DESIGNS:
-        c.add("vary", f"a zip of {max(len(a.values) for a in axes):,} designs is more than {MAX_DESIGNS:,}")
     if design == "grid" and axes and math.prod(len(a.values) for a in axes) > MAX_DESIGNS:
         c.add("vary", f"a grid of {math.prod(len(a.values) for a in axes):,} designs is more than {MAX_DESIGNS:,}")
     figures = _figures(c, m.get("figures", "quick"))
