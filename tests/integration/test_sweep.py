@@ -223,3 +223,12 @@ def test_sigterm_part_way_leaves_the_previous_set_as_it_was_and_resume_ends_it(t
     records = [json.loads(x) for x in (out / "designs.jsonl").read_text().splitlines()]
     assert len(records) == 4 and not journal.exists()
     assert (out / "designs.csv").read_text().count("\n") == 5
+
+
+def test_a_local_cluster_keeps_dasks_chatter_off_stderr(tmp_path):
+    """Issue: --local-cluster printed Dask's start and shutdown lines (24 of them) on stderr."""
+    pytest.importorskip("dask.distributed")
+    path = write_sweep(tmp_path, vary={"drag.cd0": [0.03]}, figures=["stall_speed_mps"])
+    r = subprocess.run([sys.executable, "-m", "uavflight", "sweep", str(path), "-o", str(tmp_path / "o"),
+                        "--local-cluster", "1", "-q"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
