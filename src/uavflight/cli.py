@@ -632,7 +632,8 @@ def cmd_validate(args: argparse.Namespace) -> int:
         with _WorkDir(args) as work:
             try:
                 for m in args.spec:
-                    results.append(validate_model(m, Path(args.data) if args.data else None, work / m, progress,
+                    results.append(validate_model(m, Path(args.data) if args.data else None,
+                                                  work / _model_dir_name(m), progress,
                                                   getattr(args, "jsbsim_root", None)))
                 # uavflight's own model of the same aircraft, from the published numbers, beside it
                 specs = {Path(sp).stem: sp for sp, _ in bundled_validations()}
@@ -665,6 +666,13 @@ def cmd_validate(args: argparse.Namespace) -> int:
         finally:
             progress.close()
     return _validation_out(args, results)
+
+
+def _model_dir_name(model: str) -> str:
+    """The work directory's name for a JSBSim model given by name or path (``c172p``,
+    ``/models/c172p/c172p.xml``): its name alone, so that a path never puts the wrapper beside the
+    model instead of under the work directory."""
+    return Path(model.rstrip("/\\")).stem or "model"
 
 
 def _validation_out(args: argparse.Namespace, results: list) -> int:

@@ -265,3 +265,22 @@ def test_a_file_header_without_a_description(tmp_path):
     model = _model(tmp_path)
     _edit(model / "c172p.xml", "<description> Cessna C-172 </description>", "")
     assert read_model(str(model)).description == "c172p"
+
+
+def test_validate_puts_a_model_given_by_path_under_its_work_directory(tmp_path, monkeypatch):
+    """``validate /abs/path/c172p`` flew the model under ``work / '/abs/path/c172p'``, which is the
+    model's own directory: the wrapper went beside the model, outside the output."""
+    import uavflight.validate as validate
+
+    seen = []
+
+    def fake(model, data, work, progress, root):
+        seen.append(Path(work))
+        raise ForeignModelError("stop here")
+
+    monkeypatch.setattr(validate, "validate_model", fake)
+    model = _model(tmp_path)
+    out = tmp_path / "out"
+    _refused(["validate", str(model), "-o", str(out)], "stop here")
+    _refused(["validate", str(model / "c172p.xml"), "-o", str(out)], "stop here")
+    assert seen == [out / "aircraft" / "c172p"] * 2
