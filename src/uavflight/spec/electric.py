@@ -126,9 +126,6 @@ class ElectricSection(PropellerDrivenSection):
     #: aircraft flies (motor on or off) [W]
     payload_power_w: float = 0.0
     type: ClassVar[str] = "electric"
-    #: Read by the validation's climb note (uavflight.validate.climb), which speaks of a piston engine's
-    #: rated rpm; every other stage asks the kind (uavflight.propulsion.kind_of).
-    is_electric: ClassVar[bool] = True
 
 
 def _check_battery(c: Checker, raw: Any, path: str) -> Battery | None:

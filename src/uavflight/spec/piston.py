@@ -26,9 +26,6 @@ class PistonSection(PropellerDrivenSection):
     #: one of :data:`POWER_LAPSES`
     power_lapse: str = "gagg_ferrar"
     type: ClassVar[str] = "piston"
-    #: Read by the validation's climb note (uavflight.validate.climb), which speaks of a piston engine's
-    #: rated rpm; every other stage asks the kind (uavflight.propulsion.kind_of).
-    is_electric: ClassVar[bool] = False
 
 
 #: The book side's power lapse laws a piston spec may choose (``propulsion.power_lapse``):

@@ -31,9 +31,6 @@ class TurbojetSection:
     idle_thrust_fraction: float = DEFAULT_IDLE_THRUST_FRACTION  # idle / full thrust [-]
     thrust_lapse_exponent: float = DEFAULT_THRUST_LAPSE_EXPONENT  # n in T/T_SL = sigma^n [-]
     type: ClassVar[str] = "turbojet"
-    #: Read by the validation's climb note (uavflight.validate.climb); every other stage asks the
-    #: kind (uavflight.propulsion.kind_of).
-    is_electric: ClassVar[bool] = False
 
     @property
     def total_static_thrust_n(self) -> float:
@@ -83,7 +80,6 @@ class TurbofanSection:
     engines: int = 1  # number of identical engines [-]
     idle_thrust_fraction: float = DEFAULT_IDLE_THRUST_FRACTION  # idle / full thrust [-]
     type: ClassVar[str] = "turbofan"
-    is_electric: ClassVar[bool] = False
 
     @property
     def total_static_thrust_n(self) -> float:

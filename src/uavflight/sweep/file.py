@@ -208,14 +208,26 @@ def _values(c: Checker, raw: Any, path: str) -> tuple[float, ...] | None:
         stop = c.number(raw, path, "stop")
         num = raw.get("num")
         if "num" in raw and (isinstance(num, bool) or not isinstance(num, int) or not 1 <= num <= MAX_DESIGNS):
-            c.add(f"{path}.num", f"must be a whole number from 1 to {MAX_DESIGNS}, got {fmt(num)}")
+            # an integer of more digits than a float holds is read as an infinity (uavflight.yamlfile)
+            shown = "a number beyond a float's range (or over 308 digits)" if isinstance(num, float) and \
+                math.isinf(num) else fmt(num)
+            c.add(f"{path}.num", f"must be a whole number from 1 to {MAX_DESIGNS}, got {shown}")
             return None
         if start is None or stop is None or num is None:
             return None
-        return tuple(float(x) for x in np.linspace(start, stop, num))
+        with np.errstate(over="ignore", invalid="ignore"):
+            values = tuple(float(x) for x in np.linspace(start, stop, num))
+        if not all(math.isfinite(x) for x in values):
+            c.add(path, f"from {start:g} to {stop:g} the steps are beyond a float's range (not finite); give a "
+                  "narrower range")
+            return None
+        return values
     if isinstance(raw, list):
         if not raw:
             c.add(path, "must list at least one value, got an empty list")
+            return None
+        if len(raw) > MAX_DESIGNS:
+            c.add(path, f"lists {len(raw):,} values, more than the {MAX_DESIGNS:,} designs a sweep may have")
             return None
         out = [c.value(v, f"{path}[{i}]") for i, v in enumerate(raw)]
         return None if any(v is None for v in out) else tuple(out)  # type: ignore[arg-type]
@@ -230,7 +242,7 @@ def _check(c: Checker, raw: Any, path: str) -> Check | None:
     given = [k for k in CRITERIA if k in m]
     c.keys(m, path, {"figure"}, set(CRITERIA))
     fig = m.get("figure")
-    if "figure" in m and fig not in FIGURES:
+    if "figure" in m and (not isinstance(fig, str) or fig not in FIGURES):
         c.add(f"{path}.figure", f"must be one of {', '.join(FIGURES)}, got {fmt(fig)}")
         fig = None
     if len(given) != 1:
@@ -397,7 +409,7 @@ def _figures(c: Checker, raw: Any) -> tuple[str, ...]:
     if raw == "full":
         return FULL
     if isinstance(raw, list) and raw:
-        bad = [f for f in raw if f not in FIGURES]
+        bad = [f for f in raw if not isinstance(f, str) or f not in FIGURES]
         if bad:
             c.add("figures", f"unknown figure {', '.join(map(fmt, bad))} (figures: {', '.join(FIGURES)})")
             return ()
