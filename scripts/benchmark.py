@@ -9,7 +9,7 @@ on both sides alike:
 (b) the same aircraft flown by uavflight's ``cruise`` maneuver with its recording on, steps per
     second over the same simulated time;
 (c) wall time of the whole ``uavflight run`` main job (``--main-job``, default: the aerosonde);
-(d) generate + load + first trim, from a cold start (caches cleared).
+(d) generate + load + first trim, from a cold start.
 
 Prints a table with the ratio (b)/(a) and writes JSON. Usage::
 
@@ -28,7 +28,6 @@ import tempfile
 import time
 from pathlib import Path
 
-from uavflight import propulsion
 from uavflight.executor import open_session, trimmed_session
 from uavflight.jsbsim_xml.script import apply_sets
 from uavflight.maneuvers import CRUISE_DT_S, cruise, cruise_lift_coefficient, cruise_plan
@@ -78,9 +77,7 @@ def harness_steps_per_s(ac: Aircraft, sim_s: float) -> float:
 
 
 def cold_generate_load_trim_s(spec_path: Path, workdir: Path) -> float:
-    """(d): generate (propeller design included, caches cleared), load, first trim."""
-    propulsion.design_propeller.cache_clear()
-    propulsion.build_propulsion.cache_clear()
+    """(d): generate (the propeller designed: the aircraft builds its propulsion once), load, first trim."""
     t0 = time.perf_counter()
     ac = Aircraft.generate(load_spec(spec_path), workdir)
     alt, v = _cruise_condition(ac)
@@ -90,8 +87,6 @@ def cold_generate_load_trim_s(spec_path: Path, workdir: Path) -> float:
 
 def main_job_s(spec_path: Path, workdir: Path) -> float:
     """(c): the whole main job, as ``uavflight run`` does it (without writing the report)."""
-    propulsion.design_propeller.cache_clear()
-    propulsion.build_propulsion.cache_clear()
     t0 = time.perf_counter()
     run_mission(load_spec(spec_path), workdir)
     return time.perf_counter() - t0

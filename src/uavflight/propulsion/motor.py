@@ -196,7 +196,7 @@ def build_electric_propulsion(spec: AircraftSpec) -> ElectricPropulsion:
         motor=ElectricMotorModel(max_power_w=p.max_power_w, rated_rpm=prop.rated_rpm * p.gear_ratio,
                                  efficiency=p.motor_efficiency),
         battery=BatteryModel(energy_j=b.energy_wh * WATT_HOUR,
-                             usable_energy_j=b.energy_wh * b.usable_fraction * WATT_HOUR,
+                             usable_energy_j=b.usable_energy_j,  # the spec's one figure, for the cut-off and the store
                              voltage_v=b.voltage_v, payload_power_w=p.payload_power_w))
 
 
