@@ -174,9 +174,15 @@ def test_the_cruise_comparison_rows_are_the_kinds(name, rows):
 
 
 def test_every_kind_has_its_companion_at_the_comparison_stage():
-    from uavflight.companions import COMPANIONS
+    from uavflight.companions import COMPANIONS, Companion
 
     assert list(COMPANIONS) == list(pm.KINDS)
+    for name, companion in COMPANIONS.items():
+        missing = sorted(n for n in _members(Companion) if not hasattr(companion, n))
+        assert not missing, f"{name}'s companion lacks {missing}"
+    # the jets' cruise-climb rows (eq. 4.17): a companion for every kind whose thruster flies it
+    assert all(hasattr(COMPANIONS[k], "cruise_climb_comparisons") for k, kind in pm.KINDS.items()
+               if kind.thruster.flies_cruise_climb)
 
 
 def test_the_spec_reads_a_section_for_every_kind_and_no_other():
