@@ -1,5 +1,6 @@
-"""The nozzle, the jets' thruster: FGNozzle's direct thrust (JSBSim's ``<thruster file="direct">``),
-all of the gas turbine's thrust along the body x axis.
+"""The nozzle, the jets' thruster: JSBSim's direct thruster (``<thruster file="direct">``, the
+plain FGThruster that ``FGEngine::LoadThruster`` makes for the type ``direct``), all of the gas
+turbine's thrust along the body x axis.
 
 It has no propeller to clear or to overspeed; the power available is T V (eq. 4.4) with the
 turbine's thrust lapse; the book's range C_L at constant altitude is that of maximum

@@ -12,7 +12,8 @@ composes an engine with its thruster and its source tanks (``FGEngine::GetThrust
   :mod:`~uavflight.propulsion.battery` (a generated battery, ideal or catalogue): when it is
   empty, its counters, its recorded channels, what a flown segment drew from it;
 * a thruster (:class:`Thruster`): :mod:`~uavflight.propulsion.propeller` (FGPropeller),
-  :mod:`~uavflight.propulsion.nozzle` (FGNozzle's direct thrust): the landing gear's clearance,
+  :mod:`~uavflight.propulsion.nozzle` (a jet's direct thrust, JSBSim's ``direct``
+  thruster: FGThruster itself, ``FGEngine::LoadThruster``): the landing gear's clearance,
   the thrust ceiling, the book's range and endurance lift coefficients.
 
 :class:`Propulsion` is the composition an :class:`uavflight.model.Aircraft` carries, built once
@@ -28,7 +29,7 @@ is), so no part imports a result type.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -57,8 +58,17 @@ Sets = tuple[tuple[str, float], ...]
 #: An end condition: (property, op, value), op one of "ge", "le", "gt", "lt"; value in the
 #: property's unit.
 EndCondition = tuple[str, str, float]
-#: A flown history as a part reads it: SI arrays by channel name (``time_s``, ``fuel_kg``, ...).
-History = Mapping[str, np.ndarray]
+
+
+class History(Protocol):
+    """A flown history as a part reads it: SI arrays by channel name (``time_s``, ``fuel_kg``, ...),
+    what :class:`uavflight.results.TimeHistory` is."""
+
+    def __getitem__(self, name: str) -> np.ndarray: ...
+
+    def __contains__(self, name: object) -> bool: ...
+
+    def __len__(self) -> int: ...
 
 
 @dataclass(frozen=True)
