@@ -506,6 +506,30 @@ def check_scheduler_address(address: str) -> str:
     return address.strip()
 
 
+def _reach(address: str) -> None:
+    """A TCP connection to the scheduler's host and port, opened and closed, before Dask's client
+    tries: a port nothing listens on answers at once (connection refused), where Dask retries it
+    for :data:`SCHEDULER_TIMEOUT_S`; a host that does not answer is given as long as Dask gives it.
+    Every scheme but ``ucx`` runs over TCP; a ``ucx`` address is left to Dask."""
+    import socket
+
+    scheme, _, rest = address.rpartition("://")
+    if scheme == "ucx":
+        return
+    host, _, port = rest.rpartition(":")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=SCHEDULER_TIMEOUT_S).close()
+    except TimeoutError:
+        raise UavflightError(f"--scheduler: cannot reach the Dask scheduler at {address}: no answer within "
+                             f"{SCHEDULER_TIMEOUT_S:g} s") from None
+    except ConnectionRefusedError:
+        raise UavflightError(f"--scheduler: cannot reach the Dask scheduler at {address}: connection refused "
+                             f"(nothing listens on port {port} of {host})") from None
+    except OSError as exc:  # no route to the host, a name that does not resolve, ...
+        why = exc.strerror or " ".join(str(exc).split()) or type(exc).__name__
+        raise UavflightError(f"--scheduler: cannot reach the Dask scheduler at {address}: {why}") from None
+
+
 @contextlib.contextmanager
 def dask_scheduler(address: str) -> Iterator[DaskExecutor]:
     """A client of the Dask scheduler at ``address`` (``tcp://host:8786``), closed on exit."""
@@ -514,6 +538,7 @@ def dask_scheduler(address: str) -> Iterator[DaskExecutor]:
         from dask.distributed import Client
     except ImportError:
         raise UavflightError("--scheduler needs Dask: pip install 'uavflight[cluster]'") from None
+    _reach(address)
     try:
         with _quiet_dask():
             client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S:g}s")

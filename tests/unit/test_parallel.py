@@ -112,6 +112,32 @@ def test_malformed_scheduler_addresses_are_refused_without_connecting(address, n
         pass
 
 
+@pytest.fixture
+def closed_port():
+    """A loopback port bound to a socket that does not listen: a connection to it is refused, and no
+    other process can take the port while the test runs."""
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        yield s.getsockname()[1]
+
+
+def test_a_scheduler_address_nothing_listens_on_is_refused_at_once(closed_port):
+    """Dask's client retried a refused loopback port for its whole 20 s timeout."""
+    pytest.importorskip("dask.distributed")
+    import time
+
+    from uavflight.parallel import dask_scheduler
+
+    address = f"tcp://127.0.0.1:{closed_port}"
+    t0 = time.monotonic()
+    with pytest.raises(UavflightError, match=f"^--scheduler: cannot reach the Dask scheduler at {address}: "
+                                             "connection refused"), dask_scheduler(address):
+        pass
+    assert time.monotonic() - t0 < 5.0
+
+
 def test_scheduler_addresses_dask_takes():
     from uavflight.parallel import check_scheduler_address
 

@@ -209,6 +209,22 @@ def test_worker_counts_and_scheduler_addresses_are_checked_first(tmp_path, optio
     assert not (tmp_path / "out").exists()
 
 
+def test_a_scheduler_nothing_listens_at_is_exit_2_in_one_line_at_once(tmp_path):
+    """A well-formed address with no scheduler behind it (a loopback port that refuses): one line,
+    no traceback, and no 20 s wait for Dask's timeout."""
+    pytest.importorskip("dask.distributed")
+    import socket
+
+    with socket.socket() as s:  # bound, not listening: connections are refused
+        s.bind(("127.0.0.1", 0))
+        address = f"tcp://127.0.0.1:{s.getsockname()[1]}"
+        t0 = time.monotonic()
+        _refused(["sweep", str(sweep_of(tmp_path)), "-o", str(tmp_path / "out"), "-q", "--scheduler", address],
+                 f"--scheduler: cannot reach the Dask scheduler at {address}: connection refused")
+        assert time.monotonic() - t0 < 10.0
+    assert not (tmp_path / "out").exists()
+
+
 def test_run_refuses_an_absurd_worker_count_before_anything(tmp_path):
     _refused(["run", str(ELECTRIC), "-o", str(tmp_path / "out"), "-j", "10000"], "-j/--jobs: at most")
     assert not (tmp_path / "out").exists()
