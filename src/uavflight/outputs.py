@@ -157,18 +157,28 @@ class OutputSet:
     def __init__(self, final: Path, path: Path):
         self.final = final
         self.path = path
+        self.discarded = False
+
+    def discard(self) -> None:
+        """Put nothing in place when the block ends (the run has nothing to write): what was
+        written is removed, and a previous set at ``final`` stays as it was."""
+        self.discarded = True
 
 
 @contextlib.contextmanager
 def output_set(final: str | os.PathLike, option: str = "-o/--output",
-               also: tuple[str | os.PathLike | None, ...] = (), files: tuple[str, ...] = ()) -> Iterator[OutputSet]:
+               also: tuple[str | os.PathLike | None, ...] = (), files: tuple[str, ...] = (),
+               subsets: bool = False) -> Iterator[OutputSet]:
     """An output directory written whole or not at all (see the module's text).
 
     Yields an :class:`OutputSet` whose ``path`` (a temporary sibling of ``final``) takes every
     file; the set is renamed to ``final`` when the block ends normally. ``also``: directories the
     caller writes into ``final`` after the block (an export), which an earlier set may hold;
-    ``files``: names of files a set of this command holds besides :data:`SET_FILES`. The set is
-    locked (:func:`output_lock`) from the check to the rename.
+    ``files``: names of files a set of this command holds besides :data:`SET_FILES`;
+    ``subsets``: the set holds a set per item, one directory each (``uavflight test -o``'s
+    ``DIR/<script>/``), so that a directory holding only what a set holds is the set's too. The
+    set is locked (:func:`output_lock`) from the check to the rename; :meth:`OutputSet.discard`
+    in the block puts nothing in place.
 
     Raises
     ------
@@ -184,10 +194,10 @@ def output_set(final: str | os.PathLike, option: str = "-o/--output",
     # a directory the run writes into the set's place after it is renamed (``--export DIR`` under
     # ``-o DIR``) is the run's too: replaced with the set, written anew
     extra = {Path(a).name for a in also if a is not None and Path(a).absolute().parent == final.absolute()}
-    _check_replaceable(final, option, extra, set(files))
+    _check_replaceable(final, option, extra, set(files), subsets)
     check_writable_dir(final.parent if str(final.parent) else Path("."), option)
     with output_lock(final, option):
-        _check_replaceable(final, option, extra, set(files))  # again, now that no other run writes it
+        _check_replaceable(final, option, extra, set(files), subsets)  # again, now that no other run writes it
         try:
             tmp = Path(tempfile.mkdtemp(dir=final.parent, prefix=f".{final.name}.partial-"))
         except OSError as exc:
@@ -198,9 +208,13 @@ def output_set(final: str | os.PathLike, option: str = "-o/--output",
 
 def _filled(final: Path, tmp: Path, option: str) -> Iterator[OutputSet]:
     try:
-        yield OutputSet(final, tmp)
+        outputs = OutputSet(final, tmp)
+        yield outputs
         raise_if_stopped()  # a signal whose exception was dropped (in a __del__, a callback) still stops the set
-        _put_in_place(tmp, final)
+        if outputs.discarded:
+            shutil.rmtree(tmp, ignore_errors=True)
+        else:
+            _put_in_place(tmp, final)
     except OSError as exc:
         shutil.rmtree(tmp, ignore_errors=True)
         kept = " (the previous outputs there are as they were)" if final.exists() else ""
@@ -220,9 +234,10 @@ SET_SUFFIXES = (".csv", ".png")
 SET_DIRS = ("aircraft",)
 
 
-def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset(), files: set[str] = frozenset()
-                       ) -> None:
-    """``final`` absent, an empty directory, or an earlier output set (only what a set holds)."""
+def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset(), files: set[str] = frozenset(),
+                       subsets: bool = False) -> None:
+    """``final`` absent, an empty directory, or an earlier output set (only what a set holds; with
+    ``subsets``, directories that each hold only what a set holds)."""
     if not final.exists():
         return
     if not final.is_dir():
@@ -235,6 +250,9 @@ def _check_replaceable(final: Path, option: str, extra: set[str] = frozenset(), 
         name = entry.name
         ours = (entry.is_dir() and not entry.is_symlink() and (name in SET_DIRS or name in extra)) or (
             entry.is_file() and (name in SET_FILES or name in files or name.endswith(SET_SUFFIXES)))
+        if not ours and subsets and entry.is_dir() and not entry.is_symlink():
+            _check_replaceable(entry, option, files=files)  # one item's set: refused by what it holds
+            continue
         if not ours and (name in SET_FILES or name in files or name.endswith(SET_SUFFIXES)):
             raise UavflightError(f"{option}: {final} holds {name!r}, which is not a regular file as an output set's "
                                  f"is; the directory is replaced whole by every run, so give a new or empty one "

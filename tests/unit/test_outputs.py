@@ -223,3 +223,41 @@ def test_a_signal_whose_exception_python_dropped_still_stops_the_set(tmp_path, c
     assert "Exception ignored" not in capsys.readouterr().err  # the stop is not reported as a stray error
     assert json.loads((final / "results.json").read_text()) == {"run": "first"}
     assert _leftovers(tmp_path) == []
+
+
+def test_a_discarded_set_puts_nothing_in_place(tmp_path):
+    """A run with nothing to write (every script invalid) leaves a previous set as it was, or none."""
+    final = tmp_path / "out"
+    with output_set(final) as s:
+        _write_set(s.path, "never")
+        s.discard()
+    assert not final.exists() and _leftovers(tmp_path) == []
+    with output_set(final) as s:
+        _write_set(s.path, "first")
+    with output_set(final) as s:
+        _write_set(s.path, "second")
+        s.discard()
+    assert json.loads((final / "results.json").read_text()) == {"run": "first"}
+    assert _leftovers(tmp_path) == []
+
+
+def test_a_set_of_one_set_per_item_is_replaced_whole_but_not_a_file_none_holds(tmp_path):
+    """``uavflight test -o DIR``: DIR/<script>/ per script, each what a set holds."""
+    final = tmp_path / "out"
+    with output_set(final, subsets=True) as s:
+        for name in ("a", "b"):
+            (s.path / name).mkdir()
+            _write_set(s.path / name, name)
+            atomic_write_text(s.path / name / "cruise.csv", "t\n")
+    with pytest.raises(UavflightError, match=f"{final} holds 'a', which no uavflight output set has"), \
+            output_set(final):
+        pass  # a set of another command's kind holds no directories of its own
+    with output_set(final, subsets=True) as s:
+        (s.path / "c").mkdir()
+        _write_set(s.path / "c", "c")
+    assert sorted(p.name for p in final.iterdir()) == ["c"]  # a and b went with the set they were in
+    (final / "c" / "notes.txt").write_text("mine")
+    with pytest.raises(UavflightError, match=f"{final / 'c'} holds 'notes.txt', which no uavflight output set"), \
+            output_set(final, subsets=True):
+        pass
+    assert (final / "c" / "notes.txt").read_text() == "mine" and _leftovers(tmp_path) == []
