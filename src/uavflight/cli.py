@@ -7,6 +7,7 @@ Exit status: 0 every check passed, 1 a check failed, 2 bad input or a run that c
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
 import logging
@@ -618,38 +619,20 @@ def cmd_stall(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    """Fly the published figures of real aircraft (the bundled validation data) and compare."""
+    """Fly the published figures of real aircraft (the bundled validation data) and compare.
+
+    With ``-o DIR`` the report and the aircraft flown are one output set (:func:`output_set`):
+    checked before anything is flown, written beside DIR and renamed into place at the end, or
+    nothing of it when the run fails or is stopped."""
     from .spec import load_spec
     from .validate import bundled_validations, find_data_file, validate
 
     if args.data and len(args.spec) != 1:
         raise UavflightError("--data: give exactly one SPEC with it")
-    if args.spec and all(_foreign_model(s) for s in args.spec):  # JSBSim models: identified, then flown
-        from .validate import STOCK_MODEL_DATA, validate_model
-
-        progress = _progress(args)
-        results = []
-        with _WorkDir(args) as work:
-            try:
-                for m in args.spec:
-                    results.append(validate_model(m, Path(args.data) if args.data else None,
-                                                  work / _model_dir_name(m), progress,
-                                                  getattr(args, "jsbsim_root", None)))
-                # uavflight's own model of the same aircraft, from the published numbers, beside it
-                specs = {Path(sp).stem: sp for sp, _ in bundled_validations()}
-                generated = [(r, validate(specs[STOCK_MODEL_DATA[Path(m).stem]], None, work, progress))
-                             for m, r in zip(args.spec, results, strict=True)
-                             if STOCK_MODEL_DATA.get(Path(m).stem) in specs and not args.data]
-            finally:
-                progress.close()
-        code = _validation_out(args, results)
-        if not args.json:
-            from .validate.format import format_side_by_side
-
-            for stock, gen in generated:
-                print("\n" + format_side_by_side(stock, gen))
-        return code
-    if args.spec:
+    models = bool(args.spec) and all(_foreign_model(s) for s in args.spec)
+    if models:
+        pairs = []
+    elif args.spec:
         specs = [load_spec(s) for s in args.spec]
         pairs = [(s, Path(args.data) if args.data else find_data_file(s)) for s in specs]
     else:
@@ -658,14 +641,56 @@ def cmd_validate(args: argparse.Namespace) -> int:
             raise UavflightError("no validation data found (the bundled uavflight/data/validation, or the "
                                  "directories in $UAVFLIGHT_VALIDATION_PATH): name a SPEC and its --data")
     progress = _progress(args)
-    results = []
-    with _WorkDir(args) as work:
+    generated = []
+    with _validation_set(args.output) as (outputs, work):
         try:
-            for spec, data in pairs:
-                results.append(validate(spec, data, work, progress))
+            if models:  # JSBSim models: identified, then flown
+                results, generated = _validate_models(args, work, progress)
+            else:
+                results = [validate(spec, data, work, progress) for spec, data in pairs]
         finally:
             progress.close()
-    return _validation_out(args, results)
+        written = {}
+        if outputs is not None:
+            from .report import write_validation_report
+
+            written = {name: outputs.final / path.relative_to(outputs.path)
+                       for name, path in write_validation_report(results, outputs.path).items()}
+    code = _validation_out(args, results, written)
+    if not args.json:
+        from .validate.format import format_side_by_side
+
+        for stock, gen in generated:
+            print("\n" + format_side_by_side(stock, gen))
+    return code
+
+
+def _validate_models(args: argparse.Namespace, work: Path, progress) -> tuple[list, list]:
+    """``validate MODEL ...``: each JSBSim model identified and flown, and beside each stock model
+    uavflight's own model of the same aircraft from the published numbers, as (results, pairs)."""
+    from .validate import STOCK_MODEL_DATA, bundled_validations, validate, validate_model
+
+    results = [validate_model(m, Path(args.data) if args.data else None, work / _model_dir_name(m), progress,
+                              getattr(args, "jsbsim_root", None)) for m in args.spec]
+    specs = {Path(sp).stem: sp for sp, _ in bundled_validations()}
+    generated = [(r, validate(specs[STOCK_MODEL_DATA[Path(m).stem]], None, work, progress))
+                 for m, r in zip(args.spec, results, strict=True)
+                 if STOCK_MODEL_DATA.get(Path(m).stem) in specs and not args.data]
+    return results, generated
+
+
+@contextlib.contextmanager
+def _validation_set(out: str | None):
+    """``(outputs, work)``: with ``-o DIR``, the output set being written and its ``aircraft/``
+    for the aircraft flown; without, no set and a temporary directory removed afterwards."""
+    if out is None:
+        import tempfile
+
+        with tempfile.TemporaryDirectory(prefix="uavflight-") as tmp:
+            yield None, Path(tmp)
+    else:
+        with output_set(out) as outputs:
+            yield outputs, outputs.path / "aircraft"
 
 
 def _model_dir_name(model: str) -> str:
@@ -675,11 +700,9 @@ def _model_dir_name(model: str) -> str:
     return Path(model.rstrip("/\\")).stem or "model"
 
 
-def _validation_out(args: argparse.Namespace, results: list) -> int:
-    from .report import write_validation_report
+def _validation_out(args: argparse.Namespace, results: list, written: dict[str, Path]) -> int:
     from .validate import format_results
 
-    written = write_validation_report(results, Path(args.output)) if args.output else {}
     if args.json:
         print(dumps({"passed": all(r.passed for r in results), "results": [r.to_json() for r in results]}))
     else:

@@ -283,4 +283,7 @@ def test_validate_puts_a_model_given_by_path_under_its_work_directory(tmp_path, 
     out = tmp_path / "out"
     _refused(["validate", str(model), "-o", str(out)], "stop here")
     _refused(["validate", str(model / "c172p.xml"), "-o", str(out)], "stop here")
-    assert seen == [out / "aircraft" / "c172p"] * 2
+    # under the output set being written beside ``out`` (renamed to it at the end), never beside the model
+    assert [w.relative_to(tmp_path).parts[1:] for w in seen] == [("aircraft", "c172p")] * 2
+    assert all(w.parents[1].name.startswith(".out.partial-") for w in seen)
+    assert not out.exists()  # the run failed: nothing of its set is in place
