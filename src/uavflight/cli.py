@@ -738,19 +738,29 @@ class _WorkDir:
 
 
 def cmd_test(args: argparse.Namespace) -> int:
-    """``uavflight test``: fly flight-test scripts (in parallel), one line per check, JUnit XML."""
+    """``uavflight test``: fly flight-test scripts (in parallel), one line per check, JUnit XML.
+
+    With ``-o DIR`` the scripts' results (``DIR/<script>/``) are one output set
+    (:func:`output_set`): checked before anything is flown, written beside DIR as each script
+    finishes and renamed into place at the end, or nothing of it when the run fails or is stopped."""
     import time
+    from dataclasses import replace
 
     from .flighttest import collect_scripts, format_outcome, junit_xml, load_script, run_scripts
-    from .outputs import check_writable_dir, check_writable_file
+    from .outputs import check_writable_file
     from .parallel import check_workers
     from .report import write_script_results
 
     check_workers(args.jobs, "-j/--jobs")
-    if args.junit:  # refused now, not after every script has flown
-        check_writable_file(args.junit, "--junit")
-    if args.output:
-        check_writable_dir(args.output, "-o/--output")
+    out = Path(args.output) if args.output is not None else None
+    junit = Path(args.junit) if args.junit is not None else None
+    if junit is not None:  # refused now, not after every script has flown
+        check_writable_file(junit, "--junit")
+    # JUnit XML written into DIR itself is the set's; deeper under DIR it would be in no set
+    junit_in_set = junit is not None and out is not None and junit.absolute().parent == out.absolute()
+    if junit is not None and out is not None and not junit_in_set and out.absolute() in junit.absolute().parents:
+        raise UavflightError(f"--junit: {junit} is under -o/--output {out}, which every run replaces whole; "
+                             "give a file in that directory itself or outside it")
     paths = collect_scripts(args.paths or ["scripts"])
     names: dict[str, Path] = {}
     for p in paths:  # each script writes DIR/<name>/ and is a JUnit suite: names must not collide
@@ -761,18 +771,23 @@ def cmd_test(args: argparse.Namespace) -> int:
         if name in names:
             raise UavflightError(f"two scripts named {name!r}: {names[name]} and {p}; give one a 'name'")
         names[name] = p
-    out = Path(args.output) if args.output else None
     t0 = time.perf_counter()
+    with (output_set(args.output, files=(junit.name,) if junit_in_set else (), subsets=True) if out is not None
+          else contextlib.nullcontext()) as outputs:
+        into = outputs.path if outputs is not None else None
 
-    def done(outcome) -> None:
-        if not args.json:  # with --json, stdout is the one JSON document at the end
-            print("\n".join(format_outcome(outcome)), flush=True)
-        if out is not None and outcome.run is not None:
-            write_script_results(outcome.run, out / outcome.name)
+        def done(outcome) -> None:
+            if not args.json:  # with --json, stdout is the one JSON document at the end
+                print("\n".join(format_outcome(outcome)), flush=True)
+            if into is not None and outcome.run is not None:  # the aircraft where the set is renamed to
+                write_script_results(replace(outcome.run, aircraft_dir=out / outcome.name / "aircraft"),
+                                     into / outcome.name)
 
-    outcomes = run_scripts(paths, args.jobs, out, on_done=done)
-    if args.junit:
-        atomic_write_text(args.junit, junit_xml(outcomes))
+        outcomes = run_scripts(paths, args.jobs, into, on_done=done)
+        if junit is not None:
+            _write_junit(into / junit.name if junit_in_set else junit, junit_xml(outcomes))
+        if outputs is not None and not junit_in_set and all(o.run is None for o in outcomes):
+            outputs.discard()  # no script could run: nothing to write, a previous set stays
     checks = [c for o in outcomes if o.run is not None for c in o.run.checks]
     n_fail = sum(not c.passed for c in checks)
     n_error = sum(o.run is None for o in outcomes)
@@ -794,6 +809,13 @@ def cmd_test(args: argparse.Namespace) -> int:
     if n_error:
         return EXIT_ERROR
     return EXIT_FAILED if n_fail else EXIT_OK
+
+
+def _write_junit(path: Path, xml: str) -> None:
+    try:
+        atomic_write_text(path, xml)  # all or nothing
+    except OSError as exc:
+        raise UavflightError(f"--junit {path}: cannot write the JUnit XML: {exc.strerror or exc}") from None
 
 
 def _count(n: int, noun: str) -> str:

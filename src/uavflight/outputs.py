@@ -15,7 +15,9 @@ check that an output path can be written before any flying, and output sets.
   ``results.json`` carries the run's identity (:func:`run_identity`) so that a reader can tell
   which run it was. An existing ``DIR`` is replaced only when it is empty or holds nothing but
   what a set holds (:data:`SET_FILES`, CSVs, PNGs, ``aircraft/``), never the current directory:
-  no rerun removes a file it did not write. Other exceptions get a note (``add_note``) naming
+  no rerun removes a file it did not write; a set of one set per item (``uavflight test -o``'s
+  ``DIR/<script>/``) holds such directories. A run with nothing to write discards its set
+  (:meth:`OutputSet.discard`): the previous one stays. Other exceptions get a note (``add_note``) naming
   what was not written. A set is put in place only when no SIGINT or SIGTERM arrived while it was
   written (:func:`uavflight.parallel.raise_if_stopped`), even one whose exception Python dropped.
 - :func:`output_lock` refuses a second writer of the same output (another uavflight writing it

@@ -164,8 +164,8 @@ def test_sigterm_to_a_parallel_test_run_stops_every_worker_and_writes_nothing(tm
     scripts = [_script(tmp_path, f"s{i}") for i in range(4)]
     out = tmp_path / "out"
     run = subprocess.Popen([sys.executable, "-m", "uavflight.cli", "test", *map(str, scripts), "-j", "2",
-                            "--junit", str(tmp_path / "j.xml")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True)
+                            "--junit", str(tmp_path / "j.xml"), "-o", str(out)], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
     assert wait_for(lambda: len(children(run.pid)) >= 2), "the workers never started"
     workers = children(run.pid)
     run.send_signal(signal.SIGTERM)
@@ -173,7 +173,8 @@ def test_sigterm_to_a_parallel_test_run_stops_every_worker_and_writes_nothing(tm
     assert run.returncode == 2 and "uavflight: interrupted (stopped by signal SIGTERM)" in err
     assert "Traceback" not in err
     assert wait_for(lambda: not any(alive(w) for w in workers)), f"orphaned workers: {workers}"
-    assert not (tmp_path / "j.xml").exists() and not out.exists()
+    assert not (tmp_path / "j.xml").exists() and not out.exists()  # -o's set not put in place
+    assert _leftovers(tmp_path) == [] and not (tmp_path / ".out.lock").exists()
 
 
 @pytest.mark.slow  # two reports flown (about 15 s): the default run has the unit test of the same clean-up

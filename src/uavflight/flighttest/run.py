@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import functools
 import logging
 import tempfile
@@ -106,7 +107,10 @@ def run_script_file(path: str | Path, out_dir: str | Path | None = None) -> Scri
     """Load and run one script; its aircraft goes to ``out_dir/<script>/`` or a temporary directory.
 
     Never raises for a bad script or one that cannot be run: the outcome carries the error text
-    (this runs in worker processes, and one bad script must not stop the others).
+    (this runs in worker processes, and one bad script must not stop the others). With ``out_dir``,
+    an ``OSError``, and a full or read-only disk behind an error, is raised: it is the batch's
+    outputs that cannot be written (the caller's output set fails whole), not this script that
+    cannot run.
     """
     t0 = time.perf_counter()
     path = Path(path)
@@ -121,12 +125,33 @@ def run_script_file(path: str | Path, out_dir: str | Path | None = None) -> Scri
             with tempfile.TemporaryDirectory(prefix=f"uavflight-{script.name}-") as tmp:
                 run = run_script(script, tmp)
     except UavflightError as exc:
+        if out_dir is not None and (disk := _disk_error(exc)) is not None:
+            raise disk from None
         return ScriptOutcome(str(path), script.name, None, f"{path}: cannot run: {exc}", time.perf_counter() - t0)
     except Exception as exc:  # a fault of uavflight's own: this script's error, the batch flies on
+        if isinstance(exc, OSError) and out_dir is not None:
+            raise
         log.debug("%s: cannot run", path, exc_info=True)  # the traceback with -v
         return ScriptOutcome(str(path), script.name, None, f"{path}: cannot run: internal error "
                              f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
     return ScriptOutcome(str(path), script.name, run, None, time.perf_counter() - t0)
+
+
+#: The errors of a disk that cannot take the outputs (full, over quota, read-only), never a script's own
+DISK_ERRNOS = (errno.ENOSPC, errno.EDQUOT, errno.EROFS)
+
+
+def _disk_error(exc: BaseException) -> OSError | None:
+    """The ``OSError`` of a full or read-only disk behind ``exc``: ``exc`` itself, or an error it
+    was raised from or while handling (the generator's "cannot write the aircraft" is raised from
+    None, its ``OSError`` kept as the context)."""
+    seen: set[int] = set()
+    while exc is not None and id(exc) not in seen:
+        seen.add(id(exc))
+        if isinstance(exc, OSError) and exc.errno in DISK_ERRNOS:
+            return exc
+        exc = exc.__cause__ or exc.__context__
+    return None
 
 
 def collect_scripts(paths: Iterable[str | Path]) -> list[Path]:
