@@ -7,6 +7,7 @@ Exit status: 0 every check passed, 1 a check failed, 2 bad input or a run that c
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
 import logging
@@ -618,38 +619,20 @@ def cmd_stall(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    """Fly the published figures of real aircraft (the bundled validation data) and compare."""
+    """Fly the published figures of real aircraft (the bundled validation data) and compare.
+
+    With ``-o DIR`` the report and the aircraft flown are one output set (:func:`output_set`):
+    checked before anything is flown, written beside DIR and renamed into place at the end, or
+    nothing of it when the run fails or is stopped."""
     from .spec import load_spec
     from .validate import bundled_validations, find_data_file, validate
 
     if args.data and len(args.spec) != 1:
         raise UavflightError("--data: give exactly one SPEC with it")
-    if args.spec and all(_foreign_model(s) for s in args.spec):  # JSBSim models: identified, then flown
-        from .validate import STOCK_MODEL_DATA, validate_model
-
-        progress = _progress(args)
-        results = []
-        with _WorkDir(args) as work:
-            try:
-                for m in args.spec:
-                    results.append(validate_model(m, Path(args.data) if args.data else None,
-                                                  work / _model_dir_name(m), progress,
-                                                  getattr(args, "jsbsim_root", None)))
-                # uavflight's own model of the same aircraft, from the published numbers, beside it
-                specs = {Path(sp).stem: sp for sp, _ in bundled_validations()}
-                generated = [(r, validate(specs[STOCK_MODEL_DATA[Path(m).stem]], None, work, progress))
-                             for m, r in zip(args.spec, results, strict=True)
-                             if STOCK_MODEL_DATA.get(Path(m).stem) in specs and not args.data]
-            finally:
-                progress.close()
-        code = _validation_out(args, results)
-        if not args.json:
-            from .validate.format import format_side_by_side
-
-            for stock, gen in generated:
-                print("\n" + format_side_by_side(stock, gen))
-        return code
-    if args.spec:
+    models = bool(args.spec) and all(_foreign_model(s) for s in args.spec)
+    if models:
+        pairs = []
+    elif args.spec:
         specs = [load_spec(s) for s in args.spec]
         pairs = [(s, Path(args.data) if args.data else find_data_file(s)) for s in specs]
     else:
@@ -658,14 +641,56 @@ def cmd_validate(args: argparse.Namespace) -> int:
             raise UavflightError("no validation data found (the bundled uavflight/data/validation, or the "
                                  "directories in $UAVFLIGHT_VALIDATION_PATH): name a SPEC and its --data")
     progress = _progress(args)
-    results = []
-    with _WorkDir(args) as work:
+    generated = []
+    with _validation_set(args.output) as (outputs, work):
         try:
-            for spec, data in pairs:
-                results.append(validate(spec, data, work, progress))
+            if models:  # JSBSim models: identified, then flown
+                results, generated = _validate_models(args, work, progress)
+            else:
+                results = [validate(spec, data, work, progress) for spec, data in pairs]
         finally:
             progress.close()
-    return _validation_out(args, results)
+        written = {}
+        if outputs is not None:
+            from .report import write_validation_report
+
+            written = {name: outputs.final / path.relative_to(outputs.path)
+                       for name, path in write_validation_report(results, outputs.path).items()}
+    code = _validation_out(args, results, written)
+    if not args.json:
+        from .validate.format import format_side_by_side
+
+        for stock, gen in generated:
+            print("\n" + format_side_by_side(stock, gen))
+    return code
+
+
+def _validate_models(args: argparse.Namespace, work: Path, progress) -> tuple[list, list]:
+    """``validate MODEL ...``: each JSBSim model identified and flown, and beside each stock model
+    uavflight's own model of the same aircraft from the published numbers, as (results, pairs)."""
+    from .validate import STOCK_MODEL_DATA, bundled_validations, validate, validate_model
+
+    results = [validate_model(m, Path(args.data) if args.data else None, work / _model_dir_name(m), progress,
+                              getattr(args, "jsbsim_root", None)) for m in args.spec]
+    specs = {Path(sp).stem: sp for sp, _ in bundled_validations()}
+    generated = [(r, validate(specs[STOCK_MODEL_DATA[Path(m).stem]], None, work, progress))
+                 for m, r in zip(args.spec, results, strict=True)
+                 if STOCK_MODEL_DATA.get(Path(m).stem) in specs and not args.data]
+    return results, generated
+
+
+@contextlib.contextmanager
+def _validation_set(out: str | None):
+    """``(outputs, work)``: with ``-o DIR``, the output set being written and its ``aircraft/``
+    for the aircraft flown; without, no set and a temporary directory removed afterwards."""
+    if out is None:
+        import tempfile
+
+        with tempfile.TemporaryDirectory(prefix="uavflight-") as tmp:
+            yield None, Path(tmp)
+    else:
+        with output_set(out) as outputs:
+            yield outputs, outputs.path / "aircraft"
 
 
 def _model_dir_name(model: str) -> str:
@@ -675,11 +700,9 @@ def _model_dir_name(model: str) -> str:
     return Path(model.rstrip("/\\")).stem or "model"
 
 
-def _validation_out(args: argparse.Namespace, results: list) -> int:
-    from .report import write_validation_report
+def _validation_out(args: argparse.Namespace, results: list, written: dict[str, Path]) -> int:
     from .validate import format_results
 
-    written = write_validation_report(results, Path(args.output)) if args.output else {}
     if args.json:
         print(dumps({"passed": all(r.passed for r in results), "results": [r.to_json() for r in results]}))
     else:
@@ -715,19 +738,29 @@ class _WorkDir:
 
 
 def cmd_test(args: argparse.Namespace) -> int:
-    """``uavflight test``: fly flight-test scripts (in parallel), one line per check, JUnit XML."""
+    """``uavflight test``: fly flight-test scripts (in parallel), one line per check, JUnit XML.
+
+    With ``-o DIR`` the scripts' results (``DIR/<script>/``) are one output set
+    (:func:`output_set`): checked before anything is flown, written beside DIR as each script
+    finishes and renamed into place at the end, or nothing of it when the run fails or is stopped."""
     import time
+    from dataclasses import replace
 
     from .flighttest import collect_scripts, format_outcome, junit_xml, load_script, run_scripts
-    from .outputs import check_writable_dir, check_writable_file
+    from .outputs import check_writable_file
     from .parallel import check_workers
     from .report import write_script_results
 
     check_workers(args.jobs, "-j/--jobs")
-    if args.junit:  # refused now, not after every script has flown
-        check_writable_file(args.junit, "--junit")
-    if args.output:
-        check_writable_dir(args.output, "-o/--output")
+    out = Path(args.output) if args.output is not None else None
+    junit = Path(args.junit) if args.junit is not None else None
+    if junit is not None:  # refused now, not after every script has flown
+        check_writable_file(junit, "--junit")
+    # JUnit XML written into DIR itself is the set's; deeper under DIR it would be in no set
+    junit_in_set = junit is not None and out is not None and junit.absolute().parent == out.absolute()
+    if junit is not None and out is not None and not junit_in_set and out.absolute() in junit.absolute().parents:
+        raise UavflightError(f"--junit: {junit} is under -o/--output {out}, which every run replaces whole; "
+                             "give a file in that directory itself or outside it")
     paths = collect_scripts(args.paths or ["scripts"])
     names: dict[str, Path] = {}
     for p in paths:  # each script writes DIR/<name>/ and is a JUnit suite: names must not collide
@@ -738,18 +771,23 @@ def cmd_test(args: argparse.Namespace) -> int:
         if name in names:
             raise UavflightError(f"two scripts named {name!r}: {names[name]} and {p}; give one a 'name'")
         names[name] = p
-    out = Path(args.output) if args.output else None
     t0 = time.perf_counter()
+    with (output_set(args.output, files=(junit.name,) if junit_in_set else (), subsets=True) if out is not None
+          else contextlib.nullcontext()) as outputs:
+        into = outputs.path if outputs is not None else None
 
-    def done(outcome) -> None:
-        if not args.json:  # with --json, stdout is the one JSON document at the end
-            print("\n".join(format_outcome(outcome)), flush=True)
-        if out is not None and outcome.run is not None:
-            write_script_results(outcome.run, out / outcome.name)
+        def done(outcome) -> None:
+            if not args.json:  # with --json, stdout is the one JSON document at the end
+                print("\n".join(format_outcome(outcome)), flush=True)
+            if into is not None and outcome.run is not None:  # the aircraft where the set is renamed to
+                write_script_results(replace(outcome.run, aircraft_dir=out / outcome.name / "aircraft"),
+                                     into / outcome.name)
 
-    outcomes = run_scripts(paths, args.jobs, out, on_done=done)
-    if args.junit:
-        atomic_write_text(args.junit, junit_xml(outcomes))
+        outcomes = run_scripts(paths, args.jobs, into, on_done=done)
+        if junit is not None:
+            _write_junit(into / junit.name if junit_in_set else junit, junit_xml(outcomes))
+        if outputs is not None and not junit_in_set and all(o.run is None for o in outcomes):
+            outputs.discard()  # no script could run: nothing to write, a previous set stays
     checks = [c for o in outcomes if o.run is not None for c in o.run.checks]
     n_fail = sum(not c.passed for c in checks)
     n_error = sum(o.run is None for o in outcomes)
@@ -771,6 +809,13 @@ def cmd_test(args: argparse.Namespace) -> int:
     if n_error:
         return EXIT_ERROR
     return EXIT_FAILED if n_fail else EXIT_OK
+
+
+def _write_junit(path: Path, xml: str) -> None:
+    try:
+        atomic_write_text(path, xml)  # all or nothing
+    except OSError as exc:
+        raise UavflightError(f"--junit {path}: cannot write the JUnit XML: {exc.strerror or exc}") from None
 
 
 def _count(n: int, noun: str) -> str:
