@@ -1,15 +1,26 @@
 """pytest plugin: every check of a flight-test script is a test item.
 
-Registered through the ``pytest11`` entry point (``uavflight = "uavflight.pytest_plugin"``), so
-that ``pytest scripts/`` or ``pytest scripts/x.yaml`` works on anyone's scripts wherever they
-live. A YAML file is collected when it is meant as a flight-test script (``segments``, or
-``aircraft`` without a validation data file's ``schema_version``, at its top level: one missing
-either is a collection error naming what it lacks); aircraft specs and other YAML are left alone.
-Each script is flown once, when its first item runs, and every item reads its verdict from that
-run: the same verdicts as ``uavflight test``. A script that is invalid is a collection error listing every problem; one
-that cannot be flown fails each of its items with the reason.
+Registered through the ``pytest11`` entry point (``uavflight = "uavflight.pytest_plugin"``), so it
+is loaded in every project where uavflight is installed; like every file collector it therefore
+collects nothing unless asked:
 
-Disable with ``-p no:uavflight``.
+- a YAML file named on the command line (``pytest card.yaml``) is meant as a script, as pytest
+  collects a ``.py`` file named on the command line whatever ``python_files`` says: when it is not
+  one, it is a collection error saying why (as ``uavflight test card.yaml`` says), not pytest's
+  "no collectors" (exit 4);
+- under the directories pytest walks, YAML files are looked at only where the project opts in
+  with the ini option ``uavflight_scripts = true`` (``[tool.pytest.ini_options]`` in
+  ``pyproject.toml``, or ``-o uavflight_scripts=true``). Then a file is collected when it is meant
+  as a flight-test script (``segments``, or ``aircraft`` without a validation data file's
+  ``schema_version``, at its top level: one missing either is a collection error naming what it
+  lacks); aircraft specs and other YAML are left alone.
+
+Without the option, a YAML file of another project's, whatever its keys, is never read. Each
+script is flown once, when its first item runs, and every item reads its verdict from that run:
+the same verdicts as ``uavflight test``. A script that is invalid is a collection error listing
+every problem; one that cannot be flown fails each of its items with the reason.
+
+Disable entirely with ``-p no:uavflight``.
 """
 
 from __future__ import annotations
@@ -23,17 +34,25 @@ import pytest
 
 YAML_SUFFIXES = (".yaml", ".yml")
 
+#: The ini option that turns the collection of scripts under the walked directories on.
+OPT_IN = "uavflight_scripts"
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addini(OPT_IN, type="bool", default=False,
+                  help="uavflight: collect the flight-test scripts (YAML with top-level 'segments' or 'aircraft') "
+                       "found under the test paths; without it only a script named on the command line is")
+
 
 def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Collector | None:
     if file_path.suffix not in YAML_SUFFIXES:
         return None
+    named = parent.session.isinitpath(file_path)
+    if not named and not parent.config.getini(OPT_IN):
+        return None  # another project's YAML: not even read
     from .errors import SpecError
     from .yamlfile import read_text
 
-    # a YAML file named on the command line (``pytest x.yaml``) is meant as a script: when it is
-    # not one, it is a collection error saying why (as ``uavflight test x.yaml`` says), not pytest's
-    # "no collectors" (exit 4)
-    named = _named_on_command_line(file_path, parent.config)
     try:
         text = read_text(file_path)  # stat first: a FIFO named *.yaml does not block the collection
     except SpecError:
@@ -45,20 +64,6 @@ def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Col
     if not named and not is_flight_test_script(file_path):
         return None
     return FlightTestFile.from_parent(parent, path=file_path)
-
-
-def _named_on_command_line(file_path: Path, config: pytest.Config) -> bool:
-    here = Path(str(config.invocation_params.dir))
-    for arg in config.args:
-        given = Path(str(arg).split("::", 1)[0])
-        if not given.is_absolute():
-            given = here / given
-        try:
-            if given.resolve() == file_path.resolve():
-                return True
-        except OSError:
-            continue
-    return False
 
 
 class CheckFailedError(Exception):
