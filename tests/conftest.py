@@ -1,7 +1,30 @@
 """The test suite's shared helpers (``bundled_aircraft``, ``procfs``, ``thrust_stand``) are importable
-from every test directory."""
+from every test directory; and the whole suite runs on every core, a targeted run in one process."""
 
 import sys
 from pathlib import Path
 
+import pytest
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config: pytest.Config) -> None:
+    """``python -m pytest`` with no paths (the README's command: the test paths, the whole suite) on
+    one pytest-xdist worker per core, as ``-n auto`` would; a run naming files or tests
+    (``python -m pytest tests/unit/test_units.py::test_x``) in this one process, so that it starts
+    at once and ``--pdb`` stops in it. Either way ``-n N`` decides when given, and workers take
+    whole test files (``--dist loadfile``): a module fixture (a generated aircraft, a validation
+    flown once) is not flown again on another worker.
+
+    Runs before xdist's own hook of the same name, which turns ``auto`` into the core count."""
+    if not config.pluginmanager.hasplugin("xdist") or hasattr(config, "workerinput"):
+        return  # without pytest-xdist (or -p no:xdist), and in a worker, nothing to decide
+    opt = config.option
+    whole_suite = config.args_source is pytest.Config.ArgsSource.TESTPATHS
+    debugging = opt.usepdb or getattr(opt, "trace", False)
+    if opt.numprocesses is None and whole_suite and not debugging and not opt.collectonly:
+        opt.numprocesses = "auto"
+    if opt.numprocesses and opt.dist == "no":
+        opt.dist = "loadfile"
