@@ -11,6 +11,8 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from .yamlfile import reads_as_number
+
 #: The longest text a problem shows of a value.
 SHOWN_CHARS = 60
 
@@ -105,7 +107,10 @@ class Checker:
               what: str = "") -> float | None:
         """``value`` (at ``full``) as a finite float meeting ``valid``; None and a problem otherwise."""
         if isinstance(value, bool) or not isinstance(value, int | float):
-            self.add(full, f"must be a number{(' ' + what) if what else ''}, got {fmt(value)}")
+            # text the reader would have read as a number, had it not been quoted: say why it is text
+            why = (f" (read as text because it is quoted: write {value.strip()} without the quotes)"
+                   if isinstance(value, str) and reads_as_number(value) else "")
+            self.add(full, f"must be a number{(' ' + what) if what else ''}, got {fmt(value)}{why}")
             return None
         try:
             number = float(value)

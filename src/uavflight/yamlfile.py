@@ -16,7 +16,12 @@ its nesting             ``(file): nested too deeply (more than 64 levels of mapp
                         recursion can overflow
 its keys                ``wing: key given twice`` (``wing.span_m: ...`` deeper in): YAML says a
                         mapping's keys are unique (YAML 1.2, sec. 3.2.1.1), PyYAML keeps the last
-its numbers             an integer too long for a float (over 308 digits) is read as an
+its numbers             read as YAML 1.2's core schema reads them, where PyYAML's YAML 1.1
+                        resolver reads text: ``1.5e4``, ``1e3``, ``2.5e-3``, ``-.5`` and ``0o17``
+                        are numbers (YAML 1.1's own forms, ``1_000``, ``0b101``, ``0x1f`` and
+                        ``1:30`` = 90, keep their meaning); a number given in quotes is text,
+                        which :func:`reads_as_number` tells the field's check so that it can say
+                        why. An integer too long for a float (over 308 digits) is read as an
                         infinity of its sign, so that the field's own check says
                         ``propulsion.max_power_w: must be a finite number``
 its syntax              ``line 3, column 7: not valid YAML: ...``
@@ -29,6 +34,7 @@ Python one otherwise; both only build plain data (``safe_load``'s constructor).
 from __future__ import annotations
 
 import os
+import re
 import stat
 from pathlib import Path
 from typing import Any
@@ -69,7 +75,34 @@ def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int | floa
     return value
 
 
-_Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+_INT, _FLOAT = "tag:yaml.org,2002:int", "tag:yaml.org,2002:float"
+_Loader.add_constructor(_INT, _construct_int)
+
+# YAML 1.2 core schema (sec. 10.3.2): a float is [-+]? (. digits | digits (. digits?)?) ([eE] [-+]? digits)?
+# and an int also 0o digits. PyYAML resolves by YAML 1.1 (sec. "float" of its type repository), whose
+# exponent needs a dot before it and a sign after the e, and whose signed fraction needs a digit
+# before the dot: those forms, text to PyYAML, are numbers here. The resolvers are tried after
+# PyYAML's own, so that every form YAML 1.1 reads keeps its meaning; a plain int stays PyYAML's.
+_FLOAT_12 = re.compile(r"^[-+]?(?:(?:[0-9]+\.[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?|[0-9]+[eE][-+]?[0-9]+)$")
+_OCTAL_12 = re.compile(r"^0o[0-7]+$")
+_Loader.add_implicit_resolver(_FLOAT, _FLOAT_12, list("-+.0123456789"))
+_Loader.add_implicit_resolver(_INT, _OCTAL_12, ["0"])
+
+
+def reads_as_number(text: str) -> bool:
+    """True when ``text``, written unquoted as a value in a file, is read as a number (an int or a
+    float): so a value that is text and ``reads_as_number`` was given in quotes (or tagged
+    ``!!str``), and a field wanting a number can say so.
+
+    The reader's own resolution of a plain scalar: the first of its implicit resolvers for the
+    first character that matches gives the tag, as ``yaml.resolver.Resolver.resolve`` does."""
+    plain = text.strip()
+    for tag, regexp in _Loader.yaml_implicit_resolvers.get(plain[:1], []) + \
+            _Loader.yaml_implicit_resolvers.get(None, []):
+        if regexp.fullmatch(plain):
+            return tag in (_INT, _FLOAT)
+    return False
+
 
 _KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
           (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
@@ -197,4 +230,4 @@ def read_yaml(path: str | os.PathLike, max_bytes: int = MAX_BYTES) -> Any:
     return parse_yaml(read_text(path, max_bytes), str(Path(path)))
 
 
-__all__ = ["MAX_BYTES", "MAX_DEPTH", "WITH_LIBYAML", "parse_yaml", "read_text", "read_yaml"]
+__all__ = ["MAX_BYTES", "MAX_DEPTH", "WITH_LIBYAML", "parse_yaml", "read_text", "read_yaml", "reads_as_number"]

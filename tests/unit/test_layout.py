@@ -22,7 +22,7 @@ SRC = ROOT / "src" / "uavflight"
 #: stage -> the modules (dotted, under uavflight) or packages (ending in '.', the package and all
 #: its modules) in it; the README's stage table says the same (test_readme_stage_table_is_stages)
 STAGES: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("foundations", ("units", "errors", "fields", "yamlfile", "parallel", "outputs")),
+    ("foundations", ("units", "errors", "yamlfile", "fields", "parallel", "outputs")),
     ("spec", ("spec.",)),
     ("book", ("atmosphere", "book")),
     ("models", ("geometry", "aero", "propulsion.", "predict")),

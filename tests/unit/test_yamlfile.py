@@ -3,6 +3,7 @@ flight-test script and a validation data file alike; the command says it in one 
 
 import contextlib
 import io
+import math
 import os
 from pathlib import Path
 
@@ -211,3 +212,67 @@ def test_a_control_character_is_one_line_naming_it(tmp_path, data):
     bad.write_bytes(data)
     problem = _problem(load_spec, bad)
     assert problem.startswith("(file): character #x00") and "\n" not in problem
+
+
+# ----------------------------------------------------------------------------- numbers, as YAML 1.2 reads them
+
+#: (field's line in the sentinel spec, as written, the value read, how to read it back from the spec).
+#: PyYAML by YAML 1.1 reads the first two as text: its exponent needs a dot before it and a sign after it
+YAML_12_FLOATS = [
+    ("max_power_w: 15000", "1.5e4", 15000.0, lambda s: s.propulsion.max_power_w),
+    ("max_power_w: 15000", "1e3", 1000.0, lambda s: s.propulsion.max_power_w),
+    ("cm_ac: -0.05", "-2.5E-3", -0.0025, lambda s: s.wing.airfoil.cm_ac),
+    ("oswald_efficiency: 0.8", ".5", 0.5, lambda s: s.wing.oswald_efficiency),
+    ("span_m: 5.6", "6.", 6.0, lambda s: s.wing.span_m),
+]
+
+
+@pytest.mark.parametrize(("line", "written", "value", "field"), YAML_12_FLOATS, ids=[c[1] for c in YAML_12_FLOATS])
+def test_a_yaml_1_2_float_is_a_number_in_a_spec(tmp_path, line, written, value, field):
+    key = line.split(":")[0]
+    spec = load_spec(_with_line(tmp_path / "s.yaml", SENTINEL, line, f"{key}: {written}"))
+    assert field(spec) == value
+    assert type(yamlfile.parse_yaml(f"v: {written}", "x")["v"]) is float
+
+
+@pytest.mark.parametrize(("written", "value"), [("+1e3", 1000.0), ("-.5", -0.5), ("1E+3", 1000.0), ("0o17", 15),
+                                                ("1e999", math.inf)])
+def test_the_other_yaml_1_2_forms_pyyaml_reads_as_text(written, value):
+    read = yamlfile.parse_yaml(f"v: {written}", "x")["v"]
+    assert read == value and type(read) is type(value)
+
+
+@pytest.mark.parametrize("quoted", ['"1.5e4"', "'1e3'", '" 15000 "'])
+def test_a_quoted_number_is_text_and_the_problem_says_so(tmp_path, quoted):
+    bad = _with_line(tmp_path / "s.yaml", SENTINEL, "max_power_w: 15000", f"max_power_w: {quoted}")
+    text = quoted.strip("'\"")
+    assert _problem(load_spec, bad) == (f"propulsion.max_power_w: must be a number between 10 W and 2 MW, got {text!r} "
+                                        f"(read as text because it is quoted: write {text.strip()} without the quotes)")
+
+
+def test_text_that_is_no_number_is_refused_without_the_quotes_remark(tmp_path):
+    for written in ["fast", '"fast"', "1.5e", "0o8"]:  # 0o8: no octal digit, text quoted or not
+        bad = _with_line(tmp_path / "s.yaml", SENTINEL, "max_power_w: 15000", f"max_power_w: {written}")
+        assert _problem(load_spec, bad) == ("propulsion.max_power_w: must be a number between 10 W and 2 MW, "
+                                            f"got {written.strip(chr(34))!r}")
+
+
+def test_a_quoted_number_in_a_script_says_so_too(tmp_path):
+    bad = _with_line(tmp_path / "x.yaml", SCRIPT, "initial: {altitude_m: 300,", 'initial: {altitude_m: "3e2",')
+    bad.write_text(bad.read_text().replace("aircraft: ../aircraft/", f"aircraft: {ROOT}/aircraft/"))
+    problem = _problem(load_script, bad)
+    assert problem.startswith("initial.altitude_m: must be a number")
+    assert problem.endswith("got '3e2' (read as text because it is quoted: write 3e2 without the quotes)")
+
+
+# YAML 1.1's own forms, which YAML 1.2 drops: they keep the meaning the reader has always given them
+# (PyYAML's), since a spec that read so before must read the same; none is text
+@pytest.mark.parametrize(("written", "value"), [("1_000", 1000), ("0b101", 5), ("1:30", 90), ("1_000.5", 1000.5)])
+def test_yaml_1_1_only_numbers_keep_their_meaning(written, value):
+    read = yamlfile.parse_yaml(f"v: {written}", "x")["v"]
+    assert read == value and type(read) is type(value) and yamlfile.reads_as_number(written)
+
+
+def test_a_yaml_1_1_number_in_a_spec(tmp_path):
+    spec = load_spec(_with_line(tmp_path / "s.yaml", SENTINEL, "max_power_w: 15000", "max_power_w: 15_000"))
+    assert spec.propulsion.max_power_w == 15000
