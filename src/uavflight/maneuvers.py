@@ -558,14 +558,16 @@ def stall_stages(ac: Aircraft, max_time_s: float, dt_s: float, *, pitch_before: 
                  attitude: Expr = ATTITUDE_NOW, altitude_m: float | None = None,
                  sets: Sequence[Set] = ()) -> list[Stage]:
     """The certification stall entry (14 CFR 23.201): the autopilot's entry closes the throttle
-    from its demand now and, under altitude hold (from ``altitude_m``; None: where the aircraft
+    from where it stands now (JSBSim's ``fcs/throttle-pos-norm``, which every model has, a JSBSim
+    model uavflight did not write too; a generated one's throttle demand equals it after a trim)
+    and, under altitude hold (from ``altitude_m``; None: where the aircraft
     is), descends along the path that slows the aircraft at the entry rate; then
     :data:`STALL_RECORD_AFTER_S` more once alpha passes the stall angle. The entry ends, not
     stalled, :data:`STALL_HEIGHT_ALLOWANCE_M` below where it starts."""
     alpha_stall = ac.aero.alpha_stall_rad
     floor_ft = (p.altitude_less(STALL_HEIGHT_ALLOWANCE_M) if altitude_m is None
                 else p.altitude_ft(altitude_m - STALL_HEIGHT_ALLOWANCE_M))
-    entry = [*sets, Set(p.AP_STALL_ENTRY_THROTTLE, Prop(p.THROTTLE_DEMAND)),
+    entry = [*sets, Set(p.AP_STALL_ENTRY_THROTTLE, Prop(p.THROTTLE_POS)),
              *throttle_fixed(k(0)),  # the entry's ramp (the autopilot's throttle) now sets the throttle
              *cl_hold(None), *pitch(PITCH_ALTITUDE, pitch_before, attitude,
                                     None if altitude_m is None else p.altitude_ft(altitude_m)),
