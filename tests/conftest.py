@@ -1,12 +1,25 @@
 """The test suite's shared helpers (``bundled_aircraft``, ``procfs``, ``thrust_stand``) are importable
-from every test directory; and the whole suite runs on every core, a targeted run in one process."""
+from every test directory; the propeller design is memoised per test process; and the whole suite
+runs on every core, a targeted run in one process."""
 
+import functools
 import sys
 from pathlib import Path
 
 import pytest
 
+from uavflight.propulsion import motor, piston, propeller
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+# The blade-element propeller design (a least-squares solve over BEM tables, a few tenths of a
+# second) is a pure function of the frozen spec. uavflight designs it once per aircraft, which then
+# carries its propulsion; the tests generate the same bundled specs again and again (an aircraft
+# per module, a thrust stand per test, gliders for the airframe's XML), so within one test process
+# each spec's design is made once. A failed design raises and is not kept; the tests that check
+# the design itself call propeller.design_propeller, which stays as it is.
+_designed = functools.lru_cache(maxsize=None)(propeller.design_propeller)
+piston.design_propeller = motor.design_propeller = _designed
 
 
 @pytest.hookimpl(tryfirst=True)
