@@ -1214,6 +1214,28 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt as exc:  # Ctrl-C, and SIGTERM (TerminatedError)
         print(f"uavflight: interrupted{f' ({exc})' if str(exc) else ''}{_notes(exc)}", file=sys.stderr)
         return EXIT_ERROR
+    except Exception as exc:
+        # a signal that landed inside code that turns every exception into its own (a C extension's
+        # module initialisation, as matplotlib's ft2font: "ImportError: initialization failed"): the
+        # stop is still the cause, and the run ends as stopped, not with that code's traceback
+        stop = _stop_behind(exc)
+        if stop is None:
+            raise
+        print(f"uavflight: interrupted{f' ({stop})' if str(stop) else ''}", file=sys.stderr)
+        return EXIT_ERROR
+
+
+def _stop_behind(exc: BaseException) -> KeyboardInterrupt | None:
+    """The Ctrl-C or SIGTERM (:class:`~uavflight.errors.TerminatedError`) in ``exc``'s chain of
+    causes and contexts, or None."""
+    seen: set[int] = set()
+    e: BaseException | None = exc
+    while e is not None and id(e) not in seen:
+        if isinstance(e, KeyboardInterrupt):
+            return e
+        seen.add(id(e))
+        e = e.__cause__ or e.__context__
+    return None
 
 
 def _notes(exc: BaseException) -> str:

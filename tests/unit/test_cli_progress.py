@@ -78,3 +78,21 @@ def test_the_parsers_legs_are_the_missions():
     from uavflight import cli, mission
 
     assert cli.LEGS == mission.LEGS
+
+
+def test_a_stop_behind_another_exception_ends_the_run_as_stopped():
+    """A SIGTERM that lands inside a C extension's module initialisation comes out as that code's
+    own error ("ImportError: initialization failed", matplotlib's ft2font, seen in the slow signal
+    test); the command line finds the stop in the chain and reports the run as interrupted."""
+    from uavflight.cli import _stop_behind
+    from uavflight.errors import TerminatedError
+
+    stop = TerminatedError("stopped by signal SIGTERM")
+    try:
+        try:
+            raise stop
+        except TerminatedError as inner:
+            raise ImportError("initialization failed") from inner
+    except ImportError as outer:
+        assert _stop_behind(outer) is stop
+    assert _stop_behind(ValueError("no stop here")) is None
