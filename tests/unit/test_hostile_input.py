@@ -24,6 +24,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cli_harness import paths as _paths
 from uavflight.cli import main
 from uavflight.errors import SpecError
 from uavflight.flighttest import load_script
@@ -48,18 +49,6 @@ PROBLEM = re.compile(r"^  (\(file\)|\(top level\)|line \d+, column \d+|[^\s:][^\
 # ----------------------------------------------------------------------------- mutations
 
 
-def _paths(node: Any, prefix: tuple = ()) -> list[tuple]:
-    """Every path into a nested document (dict keys and list indices), the root excluded."""
-    out = []
-    if isinstance(node, dict):
-        for k, v in node.items():
-            out.append((*prefix, k))
-            out += _paths(v, (*prefix, k))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            out.append((*prefix, i))
-            out += _paths(v, (*prefix, i))
-    return out
 
 
 def _parent(doc: Any, path: tuple) -> Any:

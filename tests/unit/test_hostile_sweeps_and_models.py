@@ -30,6 +30,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cli_harness import paths as _paths
 from uavflight.cli import main
 from uavflight.errors import SpecError
 from uavflight.jsbsim_xml.foreign import ForeignModelError, default_root, read_model, write_wrapper
@@ -72,17 +73,6 @@ KEYS = st.one_of(st.sampled_from(["wing.span_m", "wing.area_m2", "drag.cd0", "ma
                  st.text(min_size=1, max_size=10))
 
 
-def _paths(node, prefix=()):
-    out = []
-    if isinstance(node, dict):
-        for k, v in node.items():
-            out.append((*prefix, k))
-            out += _paths(v, (*prefix, k))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            out.append((*prefix, i))
-            out += _paths(v, (*prefix, i))
-    return out
 
 
 @st.composite

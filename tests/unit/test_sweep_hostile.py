@@ -7,8 +7,6 @@ made: what is tested is what the command does around its flights."""
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import os
 import stat
@@ -18,7 +16,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from uavflight.cli import main
+from cli_harness import cli as _cli
+from cli_harness import refused as _refused
 from uavflight.errors import SpecError
 from uavflight.sweep import load_sweep, run_sweep
 from uavflight.sweep.file import MAX_DESIGNS
@@ -38,20 +37,8 @@ def sweep_of(tmp_path: Path, **doc) -> Path:
     return path
 
 
-def _cli(*argv: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = main(list(argv))
-    return status, out.getvalue(), err.getvalue()
 
 
-def _refused(argv: list[str], *needles: str) -> str:
-    status, out, err = _cli(*argv)
-    assert status == 2, (status, out, err)
-    assert "Traceback" not in err and out == "" and len(err.splitlines()) == 1, err
-    for n in needles:
-        assert n in err, err
-    return err
 
 
 # ----------------------------------------------------------------------------- sweeps that cannot succeed

@@ -8,16 +8,15 @@ that record that they were called; the real flights' sets are held by
 
 from __future__ import annotations
 
-import contextlib
 import errno
-import io
 from pathlib import Path
 
 import pytest
 
 import uavflight.flighttest as flighttest
 import uavflight.validate as validate
-from uavflight.cli import main
+from cli_harness import cli as _cli
+from cli_harness import refused as _refused
 from uavflight.errors import TerminatedError, UavflightError
 from uavflight.outputs import output_lock
 
@@ -32,20 +31,8 @@ checks:
 """
 
 
-def _cli(*argv: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = main(list(argv))
-    return status, out.getvalue(), err.getvalue()
 
 
-def _refused(argv: list[str], *needles: str) -> str:
-    status, out, err = _cli(*argv)
-    assert status == 2, (status, out, err)
-    assert "Traceback" not in err and out == "" and len(err.splitlines()) == 1, err
-    for n in needles:
-        assert n in err, err
-    return err
 
 
 def _script(tmp_path: Path) -> Path:
