@@ -39,7 +39,9 @@ from .tanks import FuelTanks
 from .turbine import (
     Turbine,
     TurbofanBook,
+    TurbofanPropulsion,
     TurbojetBook,
+    TurbojetPropulsion,
     build_turbofan_propulsion,
     build_turbojet_propulsion,
 )
@@ -171,10 +173,15 @@ TURBOJET_CLIMB_SPEED_FACTORS = (1.15, 3.6)
 TURBOFAN_CLIMB_SPEED_FACTORS = (1.15, 3.0)
 
 
+def _compose_jet(kind: Kind, model: TurbojetPropulsion | TurbofanPropulsion,
+                 climb_speed_factors: tuple[float, float]) -> Propulsion:
+    """A gas turbine on the nozzle, drawing on the tanks: the turbojet's or the turbofan's model."""
+    return Propulsion(kind=kind.name, plant=Turbine(model), store=FuelTanks(usable=model.fuel_kg),
+                      thruster=Nozzle(climb_speed_factors), model=model, xml_writer=kind.xml_writer)
+
+
 def compose_turbojet(spec: AircraftSpec) -> Propulsion:
-    model = build_turbojet_propulsion(spec)
-    return Propulsion(kind="turbojet", plant=Turbine(model), store=FuelTanks(usable=model.fuel_kg),
-                      thruster=Nozzle(TURBOJET_CLIMB_SPEED_FACTORS), model=model, xml_writer=TURBOJET.xml_writer)
+    return _compose_jet(TURBOJET, build_turbojet_propulsion(spec), TURBOJET_CLIMB_SPEED_FACTORS)
 
 
 def turbojet_book(spec: AircraftSpec) -> TurbojetBook:
@@ -184,9 +191,7 @@ def turbojet_book(spec: AircraftSpec) -> TurbojetBook:
 
 
 def compose_turbofan(spec: AircraftSpec) -> Propulsion:
-    model = build_turbofan_propulsion(spec)
-    return Propulsion(kind="turbofan", plant=Turbine(model), store=FuelTanks(usable=model.fuel_kg),
-                      thruster=Nozzle(TURBOFAN_CLIMB_SPEED_FACTORS), model=model, xml_writer=TURBOFAN.xml_writer)
+    return _compose_jet(TURBOFAN, build_turbofan_propulsion(spec), TURBOFAN_CLIMB_SPEED_FACTORS)
 
 
 def turbofan_book(spec: AircraftSpec) -> TurbofanBook:
